@@ -1,0 +1,1 @@
+# ci/: filled by its issue.

@@ -1,0 +1,11 @@
+# Every third-party dependency, each from a Debian package (see README: libeigen3-dev, libxsimd-dev,
+# libgtest-dev, libbenchmark-dev; OpenMP from GCC's libgomp).
+include(strapbenchXsimd)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+if(STRAPBENCH_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(STRAPBENCH_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

@@ -1,0 +1,24 @@
+# Compile options for strapbench's own targets (never exported: a consumer of strapbench::kernels chooses
+# its own -march, and xsimd follows it).
+add_library(strapbench_options INTERFACE)
+# GCC 12 reports its own AVX-512 intrinsics (_mm512_undefined_pd) as uninitialized once inlined: silenced.
+target_compile_options(strapbench_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-psabi -Wno-uninitialized
+                                                    -Wno-maybe-uninitialized)
+if(STRAPBENCH_ARCH)
+  target_compile_options(strapbench_options INTERFACE -march=${STRAPBENCH_ARCH})
+endif()
+# No -ffast-math anywhere: it links crtfastmath.o, which turns on flush-to-zero for the whole process, and it
+# licenses the compiler to drop the NaN checks that lane isolation relies on.
+if(STRAPBENCH_SANITIZE)
+  target_compile_options(strapbench_options INTERFACE -fsanitize=${STRAPBENCH_SANITIZE} -fno-omit-frame-pointer
+                                                      -fno-sanitize-recover=all)
+  target_link_options(strapbench_options INTERFACE -fsanitize=${STRAPBENCH_SANITIZE})
+endif()
+
+# strapbench_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit|validation)
+function(strapbench_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} strapbench_options GTest::gtest_main)
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,1 @@
+# io/: filled by its issue.

@@ -1,0 +1,69 @@
+// Attitude conversions between roll/pitch/yaw (aerospace ZYX: C_bn = R_z(yaw) R_y(pitch) R_x(roll)),
+// quaternion q_bn and DCM C_bn. Lane-generic and branch-free, for I/O, metrics and kernels alike.
+#pragma once
+
+#include <cmath>
+
+#include "strapbench/lane/quat.hpp"
+
+namespace strapbench {
+
+template <class T>
+struct Euler {
+  T roll, pitch, yaw;  ///< [rad]
+};
+
+template <class T>
+inline Quat<T> quat_from_euler(const Euler<T>& e) {
+  const auto [sr, cr] = sincos(T(0.5) * e.roll);
+  const auto [sp, cp] = sincos(T(0.5) * e.pitch);
+  const auto [sy, cy] = sincos(T(0.5) * e.yaw);
+  return {cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+          cr * cp * sy - sr * sp * cy};
+}
+
+/// Pitch by atan2 rather than asin: full precision near ±90°, where asin(−C_31) loses half the digits.
+/// At exactly ±90° roll and yaw are not separable; the split atan2 gives is as good as any.
+template <class T>
+inline Euler<T> euler_from_dcm(const Mat3<T>& C_bn) {
+  using std::atan2;
+  using std::sqrt;
+  const T c21 = C_bn.m[2][1], c22 = C_bn.m[2][2];
+  return {atan2(c21, c22), atan2(-C_bn.m[2][0], sqrt(c21 * c21 + c22 * c22)), atan2(C_bn.m[1][0], C_bn.m[0][0])};
+}
+template <class T>
+inline Euler<T> euler_from_quat(const Quat<T>& q_bn) {
+  return euler_from_dcm(dcm_from_quat(q_bn));
+}
+
+/// Shepperd's method (J. Guidance Control 1(3), 1978): of the four algebraically equal forms, take the one
+/// with the largest divisor. All four are computed and selected per lane, so the lanes never branch. Returns
+/// the quaternion with w ≥ 0 whenever w is the best-conditioned component.
+template <class T>
+inline Quat<T> quat_from_dcm(const Mat3<T>& C) {
+  using std::sqrt;
+  const T tr = C.m[0][0] + C.m[1][1] + C.m[2][2];
+  // 4w², 4x², 4y², 4z² from the diagonal; the largest wins.
+  const T d0 = T(1.0) + tr, d1 = T(1.0) + C.m[0][0] - C.m[1][1] - C.m[2][2];
+  const T d2 = T(1.0) - C.m[0][0] + C.m[1][1] - C.m[2][2], d3 = T(1.0) - C.m[0][0] - C.m[1][1] + C.m[2][2];
+  const T s21 = C.m[2][1] - C.m[1][2], s02 = C.m[0][2] - C.m[2][0], s10 = C.m[1][0] - C.m[0][1];
+  const T a01 = C.m[0][1] + C.m[1][0], a02 = C.m[0][2] + C.m[2][0], a12 = C.m[1][2] + C.m[2][1];
+  auto form = [](const T& d, const T& a, const T& b, const T& c) {
+    // d = 4 u² for the pivot component u; the others are (a, b, c) / (4u).
+    const T u2 = T(2.0) * sqrt(d);  // 2 · 2u = 4u
+    const T inv = T(1.0) / u2;
+    return Quat<T>{T(0.5) * u2 * T(0.5), a * inv, b * inv, c * inv};
+  };
+  // Each candidate lists (pivot, then the three others), then is reordered into (w, x, y, z).
+  const Quat<T> qw = form(d0, s21, s02, s10);                    // (w; x, y, z)
+  const Quat<T> px = form(d1, s21, a01, a02);                    // (x; w, y, z)
+  const Quat<T> py = form(d2, s02, a01, a12);                    // (y; w, x, z)
+  const Quat<T> pz = form(d3, s10, a02, a12);                    // (z; w, x, y)
+  const Quat<T> qx{px.x, px.w, px.y, px.z}, qy{py.x, py.y, py.w, py.z}, qz{pz.x, pz.y, pz.z, pz.w};
+  const auto w_best = (d0 >= d1) && (d0 >= d2) && (d0 >= d3);
+  const auto x_best = (d1 >= d2) && (d1 >= d3);
+  const auto y_best = d2 >= d3;
+  return select(w_best, qw, select(x_best, qx, select(y_best, qy, qz)));
+}
+
+}  // namespace strapbench

@@ -1,0 +1,68 @@
+// Quat<T>: a unit quaternion over the lane type, Hamilton convention, scalar first.
+// Names follow the notes: q_ab is q_a^b, it maps frame-a coordinates into frame b,
+//   v_b = q_ab ⊗ v_a ⊗ q_ab*,   q_ac = q_bc ⊗ q_ab,
+// so q_bn = q_b^n maps body to navigation, and C_bn = C_b^n is its DCM (v_n = C_bn v_b).
+#pragma once
+
+#include "strapbench/lane/mat3.hpp"
+
+namespace strapbench {
+
+template <class T>
+struct Quat {
+  T w, x, y, z;
+
+  static Quat identity() { return {T(1.0), T(0.0), T(0.0), T(0.0)}; }
+  Vec3<T> vec() const { return {x, y, z}; }
+};
+
+template <class T>
+inline Quat<T> operator*(const Quat<T>& a, const Quat<T>& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+template <class T>
+inline Quat<T> conj(const Quat<T>& q) {
+  return {q.w, -q.x, -q.y, -q.z};
+}
+template <class T>
+inline T norm2(const Quat<T>& q) {
+  return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+}
+/// Rescale to unit norm. One division per lane; a zero quaternion (only from corrupt input) becomes NaN in
+/// its own lane and nowhere else.
+template <class T>
+inline Quat<T> normalized(const Quat<T>& q) {
+  using std::sqrt;
+  const T inv = T(1.0) / sqrt(norm2(q));
+  return {q.w * inv, q.x * inv, q.y * inv, q.z * inv};
+}
+/// Quaternion of a rotation vector ϕ (exact: cos(|ϕ|/2), sin(|ϕ|/2) ϕ/|ϕ|), series near zero.
+template <class T>
+inline Quat<T> quat_from_rotvec(const Vec3<T>& phi) {
+  const auto [s, c] = half_sinc_cos(norm2(phi));
+  return {c, s * phi.x, s * phi.y, s * phi.z};
+}
+/// The DCM of a unit quaternion: C_ab from q_ab (v_b = C_ab v_a).
+template <class T>
+inline Mat3<T> dcm_from_quat(const Quat<T>& q) {
+  const T ww = q.w * q.w, xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+  const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+  const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+  return {{{ww + xx - yy - zz, T(2.0) * (xy - wz), T(2.0) * (xz + wy)},
+           {T(2.0) * (xy + wz), ww - xx + yy - zz, T(2.0) * (yz - wx)},
+           {T(2.0) * (xz - wy), T(2.0) * (yz + wx), ww - xx - yy + zz}}};
+}
+/// v_b = q_ab ⊗ v_a ⊗ q_ab*, without forming the matrix (Rodrigues form: v + 2w(u×v) + 2u×(u×v)).
+template <class T>
+inline Vec3<T> rotate(const Quat<T>& q, const Vec3<T>& v) {
+  const Vec3<T> u = q.vec();
+  const Vec3<T> t = T(2.0) * cross(u, v);
+  return v + q.w * t + cross(u, t);
+}
+template <class M, class T>
+inline Quat<T> select(const M& m, const Quat<T>& a, const Quat<T>& b) {
+  return {select(m, a.w, b.w), select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
+}
+
+}  // namespace strapbench

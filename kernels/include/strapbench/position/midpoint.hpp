@@ -1,0 +1,31 @@
+// Position update with mid-point means, in the order h, φ, λ (NOTES.md §6).
+#pragma once
+
+#include "strapbench/earth/wgs84.hpp"
+
+namespace strapbench::position {
+
+template <class T>
+struct Geodetic {
+  T lat, lon, h;  ///< [rad], [rad], [m]
+};
+
+/// h_k = h_{k−1} − v̄_D Δt;  φ_k = φ_{k−1} + v̄_N Δt / (R_M + h̄);  λ_k = λ_{k−1} + v̄_E Δt / ((R_N + h̄) cos φ̄),
+/// v̄ the mean of v_{k−1} and v_k, h̄ and φ̄ the means of old and new (hence the order). R_M is taken at the
+/// caller's estimate of the mid-point latitude (the seed's extrapolated one), R_N and cos at φ̄.
+/// Second order in Δt (trapezoidal). Singular at the poles through 1 / cos φ̄.
+template <class T>
+inline Geodetic<T> midpoint(const Geodetic<T>& p, const Vec3<T>& v_prev, const Vec3<T>& v_new, const T& dt,
+                            const T& R_M_mid) {
+  const Vec3<T> v_bar = T(0.5) * (v_prev + v_new);
+  const T h = p.h - v_bar.z * dt;
+  const T h_bar = T(0.5) * (h + p.h);
+  const T lat = p.lat + v_bar.x * dt / (R_M_mid + h_bar);
+  const T lat_bar = T(0.5) * (lat + p.lat);
+  const auto [s, c] = sincos(lat_bar);
+  const T R_N = wgs84::radii_from_sin(s).R_N;
+  const T lon = p.lon + v_bar.y * dt / ((R_N + h_bar) * c);
+  return {lat, lon, h};
+}
+
+}  // namespace strapbench::position

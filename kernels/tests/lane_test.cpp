@@ -1,0 +1,74 @@
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "strapbench/lane/quat.hpp"
+
+namespace strapbench {
+namespace {
+
+TEST(SmallAngle, ExactAtZeroAndNeverNaN) {
+  const auto [s, c] = half_sinc_cos(0.0);
+  EXPECT_EQ(s, 0.5);
+  EXPECT_EQ(c, 1.0);
+  const auto [a, b] = sinc_cosc(0.0);
+  EXPECT_EQ(a, 1.0);
+  EXPECT_EQ(b, 0.5);
+}
+
+TEST(SmallAngle, SeriesMatchClosedFormsAcrossTheSwitch) {
+  // Below, at and above the switch the functions agree with long-double closed forms to a few ulps.
+  for (double x : {1e-8, 1e-4, 3e-3, 0.0099999, 0.01, 0.0100001, 0.05, 0.5, 2.0, 3.1}) {
+    const long double xl = x;
+    const auto [s, c] = half_sinc_cos(x * x);
+    EXPECT_NEAR(s, static_cast<double>(std::sin(xl / 2) / xl), 4e-16) << x;
+    EXPECT_NEAR(c, static_cast<double>(std::cos(xl / 2)), 4e-16) << x;
+    const auto [a, b] = sinc_cosc(x * x);
+    EXPECT_NEAR(a, static_cast<double>(std::sin(xl) / xl), 4e-16) << x;
+    EXPECT_NEAR(b, static_cast<double>(2 * std::sin(xl / 2) * std::sin(xl / 2) / (xl * xl)), 4e-16) << x;
+  }
+}
+
+TEST(SmallAngle, BatchLanesAreIndependent) {
+  // Lane 0 zero rotation, lane 1 NaN (corrupt input), the others ordinary: only lane 1 may be NaN.
+  alignas(64) double in[kLanes<Batch>];
+  for (std::size_t i = 0; i < kLanes<Batch>; ++i) in[i] = 0.01 * double(i * i);
+  in[0] = 0.0;
+  in[1] = std::numeric_limits<double>::quiet_NaN();
+  const auto [s, c] = half_sinc_cos(Batch::load_aligned(in));
+  for (std::size_t i = 0; i < kLanes<Batch>; ++i) {
+    const auto [s1, c1] = half_sinc_cos(in[i]);
+    if (i == 1) {
+      EXPECT_TRUE(std::isnan(lane_get(s, i)));
+      continue;
+    }
+    EXPECT_NEAR(lane_get(s, i), s1, 1e-16);
+    EXPECT_NEAR(lane_get(c, i), c1, 1e-16);
+  }
+}
+
+TEST(Quat, RotvecMatchesDcmAndRotate) {
+  const Vec3<double> phi{0.3, -0.2, 0.9};
+  const Quat<double> q = quat_from_rotvec(phi);
+  EXPECT_NEAR(norm2(q), 1.0, 1e-15);
+  const Vec3<double> v{1.0, 2.0, -3.0};
+  const Vec3<double> a = rotate(q, v), b = dcm_from_quat(q) * v;
+  EXPECT_NEAR(a.x, b.x, 1e-14);
+  EXPECT_NEAR(a.y, b.y, 1e-14);
+  EXPECT_NEAR(a.z, b.z, 1e-14);
+  // A rotation vector leaves itself fixed.
+  const Vec3<double> p = rotate(q, phi);
+  EXPECT_NEAR(p.x, phi.x, 1e-15);
+  EXPECT_NEAR(p.z, phi.z, 1e-15);
+  // Rodrigues: exp([ϕ×]) = I + sinc [ϕ×] + cosc [ϕ×]².
+  const auto [sc, cc] = sinc_cosc(norm2(phi));
+  const Mat3<double> K = Mat3<double>::skew(phi);
+  const Mat3<double> R = Mat3<double>::identity() + sc * K + cc * (K * K);
+  const Mat3<double> C = dcm_from_quat(q);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(R(r, c), C(r, c), 1e-15);
+}
+
+}  // namespace
+}  // namespace strapbench

@@ -1,0 +1,1 @@
+# validate/: filled by its issue.
