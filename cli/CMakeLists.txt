@@ -1,1 +1,11 @@
-# cli/: filled by its issue.
+# The `strapbench` executable: one subcommand per cmd_*.cpp, dispatched from main.cpp.
+add_library(strapbench_cli_args STATIC args.cpp)
+target_link_libraries(strapbench_cli_args PUBLIC strapbench::io PRIVATE strapbench_options)
+
+add_executable(strapbench main.cpp cmd_demo.cpp cmd_kernels.cpp cmd_mechanize.cpp)
+target_link_libraries(strapbench PRIVATE strapbench_cli_args strapbench::io strapbench::kernels strapbench_options)
+install(TARGETS strapbench)
+
+if(STRAPBENCH_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,56 @@
+#include "args.hpp"
+
+#include <algorithm>
+
+#include "strapbench/io/error.hpp"
+
+namespace strapbench::cli {
+
+Args::Args(int argc, char** argv, int first, const std::vector<std::string>& flags) {
+  for (int i = first; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a.rfind("--", 0) != 0) {
+      positional_.push_back(a);
+      continue;
+    }
+    std::string name = a.substr(2), value;
+    if (const auto eq = name.find('='); eq != std::string::npos) {
+      value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    } else if (std::find(flags.begin(), flags.end(), name) != flags.end()) {
+      value = "1";
+    } else {
+      if (i + 1 >= argc) throw io::InputError("option --" + name + " needs a value");
+      value = argv[++i];
+    }
+    if (values_.count(name)) throw io::InputError("option --" + name + " given twice");
+    values_[name] = value;
+    used_[name] = false;
+  }
+}
+
+std::optional<std::string> Args::get(const std::string& name) {
+  const auto it = values_.find(name);
+  if (it == values_.end()) return std::nullopt;
+  used_[name] = true;
+  return it->second;
+}
+
+std::string Args::get_or(const std::string& name, const std::string& fallback) {
+  return get(name).value_or(fallback);
+}
+
+std::string Args::require(const std::string& name) {
+  auto v = get(name);
+  if (!v) throw io::InputError("missing option --" + name);
+  return *v;
+}
+
+bool Args::flag(const std::string& name) { return get(name).has_value(); }
+
+void Args::finish() const {
+  for (const auto& [name, used] : used_)
+    if (!used) throw io::InputError("unknown option --" + name);
+}
+
+}  // namespace strapbench::cli

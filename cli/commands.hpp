@@ -1,0 +1,11 @@
+// The subcommands of `strapbench`; each lives in its own cmd_*.cpp and is listed once in main.cpp.
+#pragma once
+
+namespace strapbench::cli {
+
+/// Each returns the process exit code; argv[first] is the first argument after the subcommand name.
+int cmd_mechanize(int argc, char** argv, int first);
+int cmd_kernels(int argc, char** argv, int first);
+int cmd_demo(int argc, char** argv, int first);
+
+}  // namespace strapbench::cli

@@ -1,0 +1,34 @@
+// The IMU increment file: 7 columns, one sample per line,
+//   time [s]  dθ_x dθ_y dθ_z [rad]  dv_x dv_y dv_z [m/s]     (body axes forward-right-down)
+// where the increments integrate over (t_{k−1}, t_k]. The first sample's interval starts at the initial
+// state's time. Whitespace or commas separate fields; '#' starts a comment.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "strapbench/lane/vec3.hpp"
+#include "strapbench/nav/increment.hpp"
+
+namespace strapbench::io {
+
+struct ImuRecord {
+  double t;
+  Vec3<double> dtheta, dvel;
+};
+
+struct ImuReadOptions {
+  double t0;                ///< time of the initial state: the first interval is (t0, t_1]
+  double max_gap = 5.0;     ///< an interval longer than this many times the median interval is an error
+};
+
+/// Reads and checks the whole file: column count, finite numbers, strictly increasing time, no gaps.
+std::vector<ImuRecord> read_imu_file(const std::string& path, const ImuReadOptions& opt);
+
+/// Increments with their own Δt from the time tags (the first from t0).
+std::vector<Increment<double>> to_increments(const std::vector<ImuRecord>& records, double t0);
+
+/// Full precision (17 significant digits), readable back bit for bit.
+std::string format_imu(const std::vector<ImuRecord>& records);
+
+}  // namespace strapbench::io

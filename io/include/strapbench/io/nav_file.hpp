@@ -1,0 +1,31 @@
+// The navigation file: one epoch per line, 10 columns,
+//   time [s]  lat lon [deg]  h [m]  v_N v_E v_D [m/s]  roll pitch yaw [deg]
+// written at full precision. The same layout describes an initial state (`--init`) and reference truth.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "strapbench/nav/state.hpp"
+
+namespace strapbench::io {
+
+struct NavRecord {
+  double t;
+  double lat_deg, lon_deg, h;
+  double v_N, v_E, v_D;
+  double roll_deg, pitch_deg, yaw_deg;
+};
+
+NavRecord to_record(double t, const NavState<double>& s);
+/// A NavState at rest in its history (NavState::initial) from a record.
+NavState<double> to_state(const NavRecord& r);
+
+/// "t,lat,lon,h,vN,vE,vD,roll,pitch,yaw" (commas or spaces); `what` names the source in messages.
+NavRecord parse_nav_record(std::string_view text, const std::string& what);
+
+std::vector<NavRecord> read_nav_file(const std::string& path);
+std::string format_nav(const std::vector<NavRecord>& records);
+
+}  // namespace strapbench::io

@@ -1,0 +1,66 @@
+#include "strapbench/io/imu_file.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "strapbench/io/error.hpp"
+#include "strapbench/io/text_table.hpp"
+
+namespace strapbench::io {
+
+std::vector<ImuRecord> read_imu_file(const std::string& path, const ImuReadOptions& opt) {
+  std::vector<ImuRecord> out;
+  std::vector<long> lines;
+  double t_prev = opt.t0;
+  read_table(path, {"time", "dtheta_x", "dtheta_y", "dtheta_z", "dvel_x", "dvel_y", "dvel_z"},
+             [&](long line, const std::vector<double>& f) {
+               if (!(f[0] > t_prev))
+                 throw InputError(where(path, line, "field 1 (time): " + std::to_string(f[0]) +
+                                                        " does not increase (previous " + std::to_string(t_prev) +
+                                                        (out.empty() ? ", the initial state's time)" : ")")));
+               t_prev = f[0];
+               out.push_back({f[0], {f[1], f[2], f[3]}, {f[4], f[5], f[6]}});
+               lines.push_back(line);
+             });
+  // Gaps: an interval far longer than the typical one means lost samples, whose increments are missing
+  // from the data; integrating across them silently would be wrong.
+  if (out.size() >= 3) {
+    std::vector<double> dts;
+    for (std::size_t i = 1; i < out.size(); ++i) dts.push_back(out[i].t - out[i - 1].t);
+    std::vector<double> sorted = dts;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    for (std::size_t i = 0; i < dts.size(); ++i)
+      if (dts[i] > opt.max_gap * median) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "field 1 (time): gap of %.6g s after t = %.17g, %.1f times the median interval",
+                      dts[i], out[i].t, dts[i] / median);
+        throw InputError(where(path, lines[i + 1], buf));
+      }
+  }
+  return out;
+}
+
+std::vector<Increment<double>> to_increments(const std::vector<ImuRecord>& records, double t0) {
+  std::vector<Increment<double>> out;
+  out.reserve(records.size());
+  double t_prev = t0;
+  for (const auto& r : records) {
+    out.push_back({r.dtheta, r.dvel, r.t - t_prev});
+    t_prev = r.t;
+  }
+  return out;
+}
+
+std::string format_imu(const std::vector<ImuRecord>& records) {
+  std::string s = "# time[s] dtheta_x dtheta_y dtheta_z [rad] dvel_x dvel_y dvel_z [m/s], body FRD\n";
+  char buf[256];
+  for (const auto& r : records) {
+    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", r.t, r.dtheta.x, r.dtheta.y,
+                  r.dtheta.z, r.dvel.x, r.dvel.y, r.dvel.z);
+    s += buf;
+  }
+  return s;
+}
+
+}  // namespace strapbench::io
