@@ -1,1 +1,3 @@
-
+strapbench_add_test(NAME cli_test SOURCES cli_test.cpp LIBS strapbench::io strapbench::kernels LABELS unit)
+target_compile_definitions(cli_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
+add_dependencies(cli_test strapbench)

@@ -1,0 +1,134 @@
+// The strapbench executable end to end: successful runs, and every bad-input case with its message,
+// exit code and no output file left behind.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "strapbench/io/imu_file.hpp"
+#include "strapbench/io/nav_file.hpp"
+#include "strapbench/kernels/seed.hpp"
+#include "strapbench/run/mechanize.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("strapbench_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(path(name)) << text;
+    return path(name);
+  }
+  static std::string slurp(const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  Result run(const std::string& args) {
+    const std::string out = path("stdout"), err = path("stderr");
+    const std::string cmd = std::string(STRAPBENCH_EXE) + " " + args + " >" + out + " 2>" + err;
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+  // A resting IMU at 45°, 100 Hz, n samples from t0 = 0.
+  std::string resting_imu(int n) {
+    const double dt = 0.01, g = 9.806, we = 7.292115e-5;
+    std::ostringstream s;
+    s.precision(17);
+    for (int k = 1; k <= n; ++k)
+      s << k * dt << " " << we * std::cos(M_PI / 4) * dt << " 0 " << -we * std::sin(M_PI / 4) * dt << " 0 0 "
+        << -g * dt << "\n";
+    return write("imu.txt", s.str());
+  }
+  fs::path dir_;
+  const std::string init_ = "--init 0,45,10,100,0,0,0,0,0,0";
+};
+
+TEST_F(Cli, MechanizeWritesOneLinePerEpochMatchingTheLibrary) {
+  const auto imu = resting_imu(50);
+  const Result r = run("mechanize --imu " + imu + " " + init_ + " --out " + path("nav.txt"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto nav = strapbench::io::read_nav_file(path("nav.txt"));
+  ASSERT_EQ(nav.size(), 51u);  // the initial epoch, then one per sample
+  EXPECT_EQ(nav.front().t, 0.0);
+  EXPECT_DOUBLE_EQ(nav.back().t, 0.5);
+  EXPECT_NEAR(nav.back().lat_deg, 45.0, 1e-6);
+  // Same numbers as the library's scalar driver.
+  const auto recs = strapbench::io::read_imu_file(imu, {0.0});
+  const auto inc = strapbench::io::to_increments(recs, 0.0);
+  auto s = strapbench::io::to_state(strapbench::io::parse_nav_record("0,45,10,100,0,0,0,0,0,0", "x"));
+  strapbench::mechanize<strapbench::SeedKernel>(s, inc, [](std::size_t, const auto&) {});
+  const auto expect = strapbench::io::to_record(0.5, s);
+  EXPECT_EQ(nav.back().lat_deg, expect.lat_deg);
+  EXPECT_EQ(nav.back().v_D, expect.v_D);
+  // Standard output when no --out, and --init-file takes the first line of a navigation file.
+  const Result r2 = run("mechanize --kernel seed --imu " + imu + " --init-file " + path("nav.txt"));
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  EXPECT_NE(r2.out.find("0.5 "), std::string::npos);
+}
+
+struct BadCase {
+  const char* name;
+  const char* imu;   // file content, or nullptr for a missing file
+  const char* args;  // extra arguments
+  const char* message;
+};
+
+TEST_F(Cli, BadInputStopsWithFileLineAndNonZeroExit) {
+  const BadCase cases[] = {
+      {"missing file", nullptr, "", "imu.txt: cannot open: No such file or directory"},
+      {"column count", "0.01 0 0 0 0 0 0\n0.02 0 0 0 0 0\n", "", "imu.txt:2: expected 7 columns, got 6"},
+      {"not a number", "0.01 0 0 0 0 0 0\n0.02 0 0 0 0 x 0\n", "", "imu.txt:2: field 6 (dvel_y): 'x' is not a number"},
+      {"NaN", "0.01 0 NaN 0 0 0 0\n", "", "imu.txt:1: field 3 (dtheta_y): 'NaN' is not finite"},
+      {"Inf", "0.01 0 0 0 0 0 inf\n", "", "imu.txt:1: field 7 (dvel_z): 'inf' is not finite"},
+      {"time backwards", "0.01 0 0 0 0 0 0\n0.005 0 0 0 0 0 0\n", "", "imu.txt:2: field 1 (time): 0.005000 does not increase"},
+      {"gap", "0.01 0 0 0 0 0 0\n0.02 0 0 0 0 0 0\n0.03 0 0 0 0 0 0\n0.04 0 0 0 0 0 0\n0.90 0 0 0 0 0 0\n", "",
+       "imu.txt:5: field 1 (time): gap of 0.86 s"},
+      {"unknown kernel", "0.01 0 0 0 0 0 0\n", "--kernel nope", "--kernel: unknown kernel 'nope'"},
+      {"bad init", "0.01 0 0 0 0 0 0\n", "--init 0,45,0", "--init: expected 10 values, got 3"},
+      {"unknown option", "0.01 0 0 0 0 0 0\n", "--frobnicate 3", "unknown option --frobnicate"},
+  };
+  for (const BadCase& c : cases) {
+    fs::remove(path("imu.txt"));
+    if (c.imu) write("imu.txt", c.imu);
+    const std::string init = std::string(c.args).find("--init") == 0 ? "" : init_;
+    const Result r = run("mechanize --imu " + path("imu.txt") + " " + init + " " + c.args + " --out " + path("o.txt"));
+    EXPECT_EQ(r.code, 2) << c.name;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_FALSE(fs::exists(path("o.txt"))) << c.name << ": output written despite the error";
+    EXPECT_TRUE(r.out.empty()) << c.name;
+  }
+}
+
+TEST_F(Cli, KernelsListsTheCatalogueAndDemoRuns) {
+  const Result k = run("kernels --names");
+  ASSERT_EQ(k.code, 0);
+  EXPECT_EQ(k.out.rfind("seed\n", 0), 0u);
+  const Result d = run("demo");
+  ASSERT_EQ(d.code, 0) << d.err;
+  EXPECT_NE(d.out.find("seed kernel"), std::string::npos);
+  const Result u = run("nosuchcommand");
+  EXPECT_EQ(u.code, 2);
+  EXPECT_NE(u.err.find("unknown command"), std::string::npos);
+}
+
+}  // namespace
