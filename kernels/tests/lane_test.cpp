@@ -43,8 +43,9 @@ TEST(SmallAngle, BatchLanesAreIndependent) {
       EXPECT_TRUE(std::isnan(lane_get(s, i)));
       continue;
     }
-    EXPECT_NEAR(lane_get(s, i), s1, 1e-16);
-    EXPECT_NEAR(lane_get(c, i), c1, 1e-16);
+    // xsimd's sin/cos and libm's may differ in the last bit: two ulps of 1.
+    EXPECT_NEAR(lane_get(s, i), s1, 2.3e-16);
+    EXPECT_NEAR(lane_get(c, i), c1, 2.3e-16);
   }
 }
 
