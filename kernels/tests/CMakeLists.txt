@@ -4,3 +4,12 @@ strapbench_add_test(NAME kernels_earth_test SOURCES earth_test.cpp LIBS ${_libs}
 strapbench_add_test(NAME kernels_convert_test SOURCES convert_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_seed_test SOURCES seed_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_seed_lanes_test SOURCES seed_lanes_test.cpp LIBS ${_libs} LABELS unit)
+
+# find_package(strapbench) from an installed copy, in a project of its own (not under sanitizers: the
+# consumer is built with its own flags).
+if(NOT STRAPBENCH_SANITIZE)
+  add_test(NAME kernels_package_consumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  set_tests_properties(kernels_package_consumer PROPERTIES LABELS unit)
+endif()
