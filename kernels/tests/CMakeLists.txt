@@ -4,6 +4,7 @@ strapbench_add_test(NAME kernels_earth_test SOURCES earth_test.cpp LIBS ${_libs}
 strapbench_add_test(NAME kernels_convert_test SOURCES convert_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_seed_test SOURCES seed_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_seed_lanes_test SOURCES seed_lanes_test.cpp LIBS ${_libs} LABELS unit)
+strapbench_add_test(NAME kernels_batch_test SOURCES batch_test.cpp LIBS ${_libs} OpenMP::OpenMP_CXX LABELS unit)
 
 # find_package(strapbench) from an installed copy, in a project of its own (not under sanitizers: the
 # consumer is built with its own flags).

@@ -1,0 +1,81 @@
+// IncrementBlock: the IMU samples of N vehicles over a block of epochs, laid out for the batch engine.
+//
+// A kernel with kSamples = S consumes S raw samples per navigation update, so a block of E epochs holds
+// E·S samples per vehicle, addressed by the raw sample index k (epoch k / S, sub-sample k % S): callers feed
+// their IMU streams sample by sample and never special-case multi-sample kernels.
+//
+// Layout ("array of structures of arrays", tiled by pack): for pack p, sample k, field j, lane l,
+//   data[((p · K + k) · F + j) · 8 + l],   K = E·S samples, F = Increment fields, 8 = lanes,
+// so that the samples one pack consumes are contiguous over the whole block. Vehicle-major runs then read
+// one sequential stream per pack (prefetcher-friendly, one TLB page per 64 samples), and an epoch-major
+// step reads S·F whole cache lines per pack.
+#pragma once
+
+#include <cassert>
+#include <cstddef>
+
+#include "strapbench/batch/soa.hpp"
+
+namespace strapbench::batch {
+
+class IncrementBlock {
+ public:
+  IncrementBlock() = default;
+  /// Every sample of every lane starts as resting_increment() (harmless in padding lanes and in samples
+  /// never set).
+  IncrementBlock(std::size_t vehicles, std::size_t epochs, int samples_per_epoch)
+      : vehicles_(vehicles),
+        epochs_(epochs),
+        per_epoch_(samples_per_epoch),
+        fields_(field_count<Increment<double>>()),
+        data_(packs_for(vehicles) * epochs * std::size_t(samples_per_epoch) * std::size_t(fields_) * kPack) {
+    assert(samples_per_epoch >= 1);
+    const Increment<double> rest = resting_increment();
+    for (std::size_t p = 0; p < packs_for(vehicles); ++p)
+      for (std::size_t k = 0; k < samples(); ++k)
+        for (std::size_t l = 0; l < kPack; ++l)
+          store_lane(rest, at(p, k) + l, kPack);
+  }
+
+  std::size_t vehicles() const { return vehicles_; }
+  std::size_t epochs() const { return epochs_; }
+  int samples_per_epoch() const { return per_epoch_; }
+  /// Raw samples per vehicle: epochs() · samples_per_epoch().
+  std::size_t samples() const { return epochs_ * std::size_t(per_epoch_); }
+
+  /// Sample k (k < samples()) of one vehicle.
+  void set(std::size_t vehicle, std::size_t k, const Increment<double>& in) {
+    assert(vehicle < vehicles_ && k < samples());
+    store_lane(in, at(vehicle / kPack, k) + vehicle % kPack, kPack);
+  }
+  Increment<double> get(std::size_t vehicle, std::size_t k) const {
+    Increment<double> in;
+    load_lane(in, at(vehicle / kPack, k) + vehicle % kPack, kPack);
+    return in;
+  }
+  /// Sample k of every vehicle (one IMU stream shared by the whole batch, e.g. a parameter sweep).
+  void set_all(std::size_t k, const Increment<double>& in) {
+    for (std::size_t v = 0; v < vehicles_; ++v)
+      set(v, k, in);
+  }
+
+  /// The pack's samples from sample k on: sample k + m, field j, lane l at [(m · F + j) · 8 + l].
+  const double* pack_samples(std::size_t pack, std::size_t k) const { return at(pack, k); }
+  /// Doubles from one sample of a pack to the next.
+  std::size_t sample_pitch() const { return std::size_t(fields_) * kPack; }
+
+ private:
+  double* at(std::size_t pack, std::size_t k) {
+    return data_.data() + (pack * samples() + k) * sample_pitch();
+  }
+  const double* at(std::size_t pack, std::size_t k) const {
+    return data_.data() + (pack * samples() + k) * sample_pitch();
+  }
+
+  std::size_t vehicles_ = 0, epochs_ = 0;
+  int per_epoch_ = 1;
+  int fields_ = 0;
+  AlignedDoubles data_;
+};
+
+}  // namespace strapbench::batch

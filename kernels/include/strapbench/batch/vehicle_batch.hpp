@@ -1,0 +1,176 @@
+// VehicleBatch<K>: N vehicles propagated by catalogue kernel K, 8 per AVX-512 pack, packs across OpenMP
+// threads. The kernel source is the very template the scalar path runs, instantiated for T = Batch.
+//
+//   strapbench::batch::VehicleBatch<strapbench::SeedKernel> b(initial_states, {.threads = 2});
+//   auto in = b.make_increments(epochs);          // E epochs × kSamples samples per vehicle
+//   in.set(vehicle, k, increment);                // raw sample k of one vehicle
+//   b.run(in);                                    // vehicle-major: each pack runs all E epochs in registers
+//   b.step(in, e);                                // or epoch-major: every vehicle one update (epoch e)
+//   NavState<double> s = b.state(i);  std::vector<bool> bad = b.nonfinite();
+//
+// Storage: states as structure of arrays, field j of vehicle i at states[j · stride + i], rows 64-byte
+// aligned, N padded to whole packs; padding lanes rest at the equator (see soa.hpp) so they never trap,
+// produce NaN or go subnormal. One extra row per vehicle is a sticky non-finite word (zero while finite).
+//
+// Determinism: a pack's arithmetic does not depend on which thread runs it, in which order, or on the other
+// lanes of its pack (the kernels are branch-free per lane), so results are bit-identical for any thread
+// count, schedule and N; tails are padded packs, never a scalar loop.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "strapbench/batch/increment_block.hpp"
+#include "strapbench/batch/soa.hpp"
+
+namespace strapbench::batch {
+
+/// epoch_major: all vehicles advance one epoch, then the next (on-line use: increments arrive per epoch).
+/// vehicle_major: each pack runs every epoch of a block with its state in registers (off-line batches).
+enum class Order { epoch_major, vehicle_major };
+
+struct BatchOptions {
+  /// OpenMP threads across packs; 0: the OpenMP default (OMP_NUM_THREADS or all cores).
+  int threads = 0;
+  /// Fewer packs than this per thread run on one thread: a fork/join costs microseconds, a pack-step about
+  /// 0.15 µs, so tiny batches are faster alone (and the results are the same either way).
+  int min_packs_per_thread = 16;
+};
+
+template <class K>
+class VehicleBatch {
+ public:
+  using Kernel = K;
+  static constexpr int kSamples = K::kSamples;
+
+  explicit VehicleBatch(std::span<const NavState<double>> initial, BatchOptions opt = {})
+      : n_(initial.size()),
+        stride_(row_stride(initial.size())),
+        fields_(field_count<NavState<double>>()),
+        opt_(opt),
+        states_((std::size_t(fields_) + 1) * stride_) {
+    const NavState<double> rest = resting_state();
+    for (std::size_t i = 0; i < stride_; ++i)
+      store_lane(i < n_ ? initial[i] : rest, states_.data() + i, stride_);
+    for (std::size_t i = 0; i < stride_; ++i)
+      poison()[i] = 0.0;
+  }
+  /// N copies of one initial state.
+  VehicleBatch(std::size_t n, const NavState<double>& initial, BatchOptions opt = {})
+      : VehicleBatch(std::vector<NavState<double>>(n, initial), opt) {}
+
+  std::size_t size() const { return n_; }
+  std::size_t packs() const { return packs_for(n_); }
+  const BatchOptions& options() const { return opt_; }
+  void set_threads(int threads) { opt_.threads = threads; }
+
+  /// An increment block shaped for this batch and kernel: `epochs` updates, kSamples samples each.
+  IncrementBlock make_increments(std::size_t epochs) const { return IncrementBlock(n_, epochs, kSamples); }
+
+  /// Epoch-major: every vehicle one navigation update with the samples of `epoch` in `in`.
+  void step(const IncrementBlock& in, std::size_t epoch = 0) { advance(in, epoch, 1); }
+
+  /// Every epoch of `in`, in the given order. The results are bit-identical between the two orders.
+  void run(const IncrementBlock& in, Order order = Order::vehicle_major) {
+    if (order == Order::vehicle_major) {
+      advance(in, 0, in.epochs());
+    } else {
+      for (std::size_t e = 0; e < in.epochs(); ++e)
+        advance(in, e, 1);
+    }
+  }
+
+  NavState<double> state(std::size_t i) const {
+    assert(i < n_);
+    NavState<double> s;
+    load_lane(s, states_.data() + i, stride_);
+    return s;
+  }
+  std::vector<NavState<double>> states() const {
+    std::vector<NavState<double>> out(n_);
+    for (std::size_t i = 0; i < n_; ++i)
+      out[i] = state(i);
+    return out;
+  }
+  /// Replaces one vehicle's state (and clears its non-finite record).
+  void set_state(std::size_t i, const NavState<double>& s) {
+    assert(i < n_);
+    store_lane(s, states_.data() + i, stride_);
+    poison()[i] = 0.0;
+  }
+
+  /// Per vehicle: did any state value become NaN or ±Inf at any step so far (sticky)?
+  std::vector<bool> nonfinite() const {
+    std::vector<bool> out(n_);
+    for (std::size_t i = 0; i < n_; ++i)
+      out[i] = !std::isfinite(poison()[i]);
+    return out;
+  }
+  std::size_t nonfinite_count() const {
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < n_; ++i)
+      c += !std::isfinite(poison()[i]);
+    return c;
+  }
+
+  /// Advances one pack through `epochs` updates from sample `first` on (what each thread runs per pack).
+  /// Public so that benchmarks can time a single pack; it touches pack `p`'s lanes only.
+  void advance_pack(std::size_t p, const IncrementBlock& in, std::size_t first_epoch, std::size_t epochs) {
+    double* base = states_.data() + p * kPack;
+    NavState<Batch> s;
+    load_pack(s, base, stride_);
+    Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
+    const double* src = in.pack_samples(p, first_epoch * kSamples);
+    const std::size_t pitch = in.sample_pitch();
+    std::array<Increment<Batch>, kSamples> m;
+    for (std::size_t e = 0; e < epochs; ++e) {
+      for (int k = 0; k < kSamples; ++k, src += pitch)
+        load_pack(m[k], src, kPack);
+      K::template step<Batch>(s, std::span<const Increment<Batch>, kSamples>(m));
+      bad += nonfinite_probe(s);
+    }
+    store_pack(s, base, stride_);
+    bad.store_aligned(base + std::size_t(fields_) * stride_);
+  }
+
+ private:
+  double* poison() { return states_.data() + std::size_t(fields_) * stride_; }
+  const double* poison() const { return states_.data() + std::size_t(fields_) * stride_; }
+
+  int thread_count() const {
+#ifdef _OPENMP
+    const int want = opt_.threads > 0 ? opt_.threads : omp_get_max_threads();
+#else
+    const int want = 1;
+#endif
+    const long by_size = long(packs()) / std::max(1, opt_.min_packs_per_thread);
+    return int(std::max(1L, std::min(long(want), by_size)));
+  }
+
+  void advance(const IncrementBlock& in, std::size_t first_epoch, std::size_t epochs) {
+    assert(in.vehicles() == n_ && in.samples_per_epoch() == kSamples && first_epoch + epochs <= in.epochs());
+    const long np = long(packs());
+    const int threads = thread_count();
+    // Static schedule: equal contiguous ranges of packs, no work-sharing traffic; every pack costs the same
+    // (branch-free kernels), so dynamic scheduling buys nothing but its per-chunk atomics (bench/README.md).
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+    for (long p = 0; p < np; ++p)
+      advance_pack(std::size_t(p), in, first_epoch, epochs);
+  }
+
+  std::size_t n_, stride_;
+  int fields_;
+  BatchOptions opt_;
+  AlignedDoubles states_;
+};
+
+}  // namespace strapbench::batch
