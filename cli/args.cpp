@@ -20,10 +20,12 @@ Args::Args(int argc, char** argv, int first, const std::vector<std::string>& fla
     } else if (std::find(flags.begin(), flags.end(), name) != flags.end()) {
       value = "1";
     } else {
-      if (i + 1 >= argc) throw io::InputError("option --" + name + " needs a value");
+      if (i + 1 >= argc)
+        throw io::InputError("option --" + name + " needs a value");
       value = argv[++i];
     }
-    if (values_.count(name)) throw io::InputError("option --" + name + " given twice");
+    if (values_.count(name))
+      throw io::InputError("option --" + name + " given twice");
     values_[name] = value;
     used_[name] = false;
   }
@@ -31,7 +33,8 @@ Args::Args(int argc, char** argv, int first, const std::vector<std::string>& fla
 
 std::optional<std::string> Args::get(const std::string& name) {
   const auto it = values_.find(name);
-  if (it == values_.end()) return std::nullopt;
+  if (it == values_.end())
+    return std::nullopt;
   used_[name] = true;
   return it->second;
 }
@@ -42,15 +45,19 @@ std::string Args::get_or(const std::string& name, const std::string& fallback) {
 
 std::string Args::require(const std::string& name) {
   auto v = get(name);
-  if (!v) throw io::InputError("missing option --" + name);
+  if (!v)
+    throw io::InputError("missing option --" + name);
   return *v;
 }
 
-bool Args::flag(const std::string& name) { return get(name).has_value(); }
+bool Args::flag(const std::string& name) {
+  return get(name).has_value();
+}
 
 void Args::finish() const {
   for (const auto& [name, used] : used_)
-    if (!used) throw io::InputError("unknown option --" + name);
+    if (!used)
+      throw io::InputError("unknown option --" + name);
 }
 
 }  // namespace strapbench::cli

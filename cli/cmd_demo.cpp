@@ -1,5 +1,6 @@
 // strapbench demo: the main job's headline numbers. Today: the seed kernel at rest on the rotating Earth,
-// fed exact increments for one hour at 100 Hz, at three latitudes; its position, velocity and attitude errors.
+// fed exact increments for one hour at 100 Hz, at three latitudes; its position, velocity and attitude
+// errors.
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -19,7 +20,8 @@ int cmd_demo(int argc, char** argv, int first) {
   constexpr double kDeg = M_PI / 180.0, dt = 0.01, h = 100.0;
   constexpr int kSteps = 360000;
   std::printf("seed kernel, IMU at rest, exact increments, 1 h at 100 Hz\n");
-  std::printf("%8s %14s %14s %14s %14s\n", "lat[deg]", "horiz_err[m]", "vert_err[m]", "vel_err[m/s]", "att_err[rad]");
+  std::printf("%8s %14s %14s %14s %14s\n", "lat[deg]", "horiz_err[m]", "vert_err[m]", "vel_err[m/s]",
+              "att_err[rad]");
   for (double lat_deg : {0.0, 45.0, 80.0}) {
     const double lat = lat_deg * kDeg;
     const Quat<double> q_bn = quat_from_euler(Euler<double>{1 * kDeg, -2 * kDeg, 60 * kDeg});

@@ -12,7 +12,8 @@ int cmd_kernels(int argc, char** argv, int first) {
   Args args(argc, argv, first, {"names"});
   const bool names_only = args.flag("names");
   args.finish();
-  if (!names_only) std::printf("%-24s %2s %6s %8s  %s\n", "name", "N", "coning", "sculling", "description / source");
+  if (!names_only)
+    std::printf("%-24s %2s %6s %8s  %s\n", "name", "N", "coning", "sculling", "description / source");
   for_each_kernel([&]<class K>() {
     const KernelInfo& k = K::kInfo;
     const std::string name(k.name);
@@ -20,8 +21,9 @@ int cmd_kernels(int argc, char** argv, int first) {
       std::printf("%s\n", name.c_str());
       return;
     }
-    std::printf("%-24s %2d %6d %8d  %.*s\n%46s%.*s\n", name.c_str(), k.samples, k.coning_order, k.sculling_order,
-                int(k.description.size()), k.description.data(), "source: ", int(k.source.size()), k.source.data());
+    std::printf("%-24s %2d %6d %8d  %.*s\n%46s%.*s\n", name.c_str(), k.samples, k.coning_order,
+                k.sculling_order, int(k.description.size()), k.description.data(),
+                "source: ", int(k.source.size()), k.source.data());
   });
   return 0;
 }

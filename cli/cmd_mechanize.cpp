@@ -15,7 +15,8 @@
 namespace strapbench::cli {
 
 namespace {
-constexpr const char* kHelp = R"(usage: strapbench mechanize --imu FILE (--init STATE | --init-file FILE) [options]
+constexpr const char* kHelp =
+    R"(usage: strapbench mechanize --imu FILE (--init STATE | --init-file FILE) [options]
 
   --imu FILE        IMU increments: time [s], dtheta_xyz [rad], dvel_xyz [m/s] per line (body FRD)
   --init STATE      initial state "t,lat,lon,h,vN,vE,vD,roll,pitch,yaw" [s, deg, deg, m, m/s, deg]
@@ -42,9 +43,12 @@ int cmd_mechanize(int argc, char** argv, int first) {
   const auto out = args.get("out");
   const double max_gap = io::parse_finite(args.get_or("max-gap", "5"), "--max-gap");
   args.finish();
-  if (init_text.has_value() == init_file.has_value()) throw io::InputError("give exactly one of --init, --init-file");
-  if (!(max_gap > 1.0)) throw io::InputError("--max-gap: must be greater than 1");
-  if (!find_kernel_info(kernel)) throw io::InputError("--kernel: unknown kernel '" + kernel + "' (see `strapbench kernels`)");
+  if (init_text.has_value() == init_file.has_value())
+    throw io::InputError("give exactly one of --init, --init-file");
+  if (!(max_gap > 1.0))
+    throw io::InputError("--max-gap: must be greater than 1");
+  if (!find_kernel_info(kernel))
+    throw io::InputError("--kernel: unknown kernel '" + kernel + "' (see `strapbench kernels`)");
 
   const io::NavRecord init =
       init_text ? io::parse_nav_record(*init_text, "--init") : io::read_nav_file(*init_file).front();
@@ -60,7 +64,8 @@ int cmd_mechanize(int argc, char** argv, int first) {
     });
   });
   if (used < samples.size())
-    std::fprintf(stderr, "strapbench mechanize: note: the last %zu sample(s) of %s do not fill a %s update; unused\n",
+    std::fprintf(stderr,
+                 "strapbench mechanize: note: the last %zu sample(s) of %s do not fill a %s update; unused\n",
                  samples.size() - used, imu_path.c_str(), kernel.c_str());
   const std::string text = io::format_nav(epochs);
   if (out)

@@ -19,24 +19,29 @@ struct Command {
 constexpr Command kCommands[] = {
     {"demo", "the main job: the suite's headline results (today: seed at rest, errors after 1 h)",
      strapbench::cli::cmd_demo},
-    {"mechanize", "run a kernel over an IMU increment file from an initial state", strapbench::cli::cmd_mechanize},
+    {"mechanize", "run a kernel over an IMU increment file from an initial state",
+     strapbench::cli::cmd_mechanize},
     {"kernels", "print the kernel catalogue", strapbench::cli::cmd_kernels},
 };
 
 int usage(std::FILE* to) {
   std::fprintf(to, "usage: strapbench COMMAND [options]   (strapbench COMMAND --help for its options)\n\n");
-  for (const auto& c : kCommands) std::fprintf(to, "  %-12s %s\n", c.name, c.help);
+  for (const auto& c : kCommands)
+    std::fprintf(to, "  %-12s %s\n", c.name, c.help);
   return to == stdout ? 0 : 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) return usage(stderr);
+  if (argc < 2)
+    return usage(stderr);
   const std::string_view name = argv[1];
-  if (name == "--help" || name == "-h" || name == "help") return usage(stdout);
+  if (name == "--help" || name == "-h" || name == "help")
+    return usage(stdout);
   for (const auto& c : kCommands) {
-    if (name != c.name) continue;
+    if (name != c.name)
+      continue;
     try {
       return c.run(argc, argv, 2);
     } catch (const strapbench::io::InputError& e) {

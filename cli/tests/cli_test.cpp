@@ -97,21 +97,25 @@ TEST_F(Cli, BadInputStopsWithFileLineAndNonZeroExit) {
   const BadCase cases[] = {
       {"missing file", nullptr, "", "imu.txt: cannot open: No such file or directory"},
       {"column count", "0.01 0 0 0 0 0 0\n0.02 0 0 0 0 0\n", "", "imu.txt:2: expected 7 columns, got 6"},
-      {"not a number", "0.01 0 0 0 0 0 0\n0.02 0 0 0 0 x 0\n", "", "imu.txt:2: field 6 (dvel_y): 'x' is not a number"},
+      {"not a number", "0.01 0 0 0 0 0 0\n0.02 0 0 0 0 x 0\n", "",
+       "imu.txt:2: field 6 (dvel_y): 'x' is not a number"},
       {"NaN", "0.01 0 NaN 0 0 0 0\n", "", "imu.txt:1: field 3 (dtheta_y): 'NaN' is not finite"},
       {"Inf", "0.01 0 0 0 0 0 inf\n", "", "imu.txt:1: field 7 (dvel_z): 'inf' is not finite"},
-      {"time backwards", "0.01 0 0 0 0 0 0\n0.005 0 0 0 0 0 0\n", "", "imu.txt:2: field 1 (time): 0.005000 does not increase"},
-      {"gap", "0.01 0 0 0 0 0 0\n0.02 0 0 0 0 0 0\n0.03 0 0 0 0 0 0\n0.04 0 0 0 0 0 0\n0.90 0 0 0 0 0 0\n", "",
-       "imu.txt:5: field 1 (time): gap of 0.86 s"},
+      {"time backwards", "0.01 0 0 0 0 0 0\n0.005 0 0 0 0 0 0\n", "",
+       "imu.txt:2: field 1 (time): 0.005000 does not increase"},
+      {"gap", "0.01 0 0 0 0 0 0\n0.02 0 0 0 0 0 0\n0.03 0 0 0 0 0 0\n0.04 0 0 0 0 0 0\n0.90 0 0 0 0 0 0\n",
+       "", "imu.txt:5: field 1 (time): gap of 0.86 s"},
       {"unknown kernel", "0.01 0 0 0 0 0 0\n", "--kernel nope", "--kernel: unknown kernel 'nope'"},
       {"bad init", "0.01 0 0 0 0 0 0\n", "--init 0,45,0", "--init: expected 10 values, got 3"},
       {"unknown option", "0.01 0 0 0 0 0 0\n", "--frobnicate 3", "unknown option --frobnicate"},
   };
   for (const BadCase& c : cases) {
     fs::remove(path("imu.txt"));
-    if (c.imu) write("imu.txt", c.imu);
+    if (c.imu)
+      write("imu.txt", c.imu);
     const std::string init = std::string(c.args).find("--init") == 0 ? "" : init_;
-    const Result r = run("mechanize --imu " + path("imu.txt") + " " + init + " " + c.args + " --out " + path("o.txt"));
+    const Result r =
+        run("mechanize --imu " + path("imu.txt") + " " + init + " " + c.args + " --out " + path("o.txt"));
     EXPECT_EQ(r.code, 2) << c.name;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.name << ": " << r.err;
     EXPECT_FALSE(fs::exists(path("o.txt"))) << c.name << ": output written despite the error";

@@ -15,9 +15,10 @@ std::vector<ImuRecord> read_imu_file(const std::string& path, const ImuReadOptio
   read_table(path, {"time", "dtheta_x", "dtheta_y", "dtheta_z", "dvel_x", "dvel_y", "dvel_z"},
              [&](long line, const std::vector<double>& f) {
                if (!(f[0] > t_prev))
-                 throw InputError(where(path, line, "field 1 (time): " + std::to_string(f[0]) +
-                                                        " does not increase (previous " + std::to_string(t_prev) +
-                                                        (out.empty() ? ", the initial state's time)" : ")")));
+                 throw InputError(where(path, line,
+                                        "field 1 (time): " + std::to_string(f[0]) +
+                                            " does not increase (previous " + std::to_string(t_prev) +
+                                            (out.empty() ? ", the initial state's time)" : ")")));
                t_prev = f[0];
                out.push_back({f[0], {f[1], f[2], f[3]}, {f[4], f[5], f[6]}});
                lines.push_back(line);
@@ -26,15 +27,17 @@ std::vector<ImuRecord> read_imu_file(const std::string& path, const ImuReadOptio
   // from the data; integrating across them silently would be wrong.
   if (out.size() >= 3) {
     std::vector<double> dts;
-    for (std::size_t i = 1; i < out.size(); ++i) dts.push_back(out[i].t - out[i - 1].t);
+    for (std::size_t i = 1; i < out.size(); ++i)
+      dts.push_back(out[i].t - out[i - 1].t);
     std::vector<double> sorted = dts;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
     const double median = sorted[sorted.size() / 2];
     for (std::size_t i = 0; i < dts.size(); ++i)
       if (dts[i] > opt.max_gap * median) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "field 1 (time): gap of %.6g s after t = %.17g, %.1f times the median interval",
-                      dts[i], out[i].t, dts[i] / median);
+        std::snprintf(buf, sizeof buf,
+                      "field 1 (time): gap of %.6g s after t = %.17g, %.1f times the median interval", dts[i],
+                      out[i].t, dts[i] / median);
         throw InputError(where(path, lines[i + 1], buf));
       }
   }

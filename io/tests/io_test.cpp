@@ -68,28 +68,35 @@ TEST_F(IoTest, ErrorsNameFileLineAndField) {
   const auto cols = write("cols.txt", "0.01 0 0 0 0 0 0\n0.02 0 0 0 0 0\n");
   EXPECT_EQ(error_of([&] { read_imu_file(cols, {0.0}); }), cols + ":2: expected 7 columns, got 6");
   const auto word = write("word.txt", "0.01 0 0 abc 0 0 0\n");
-  EXPECT_EQ(error_of([&] { read_imu_file(word, {0.0}); }), word + ":1: field 4 (dtheta_z): 'abc' is not a number");
+  EXPECT_EQ(error_of([&] { read_imu_file(word, {0.0}); }),
+            word + ":1: field 4 (dtheta_z): 'abc' is not a number");
   const auto nan = write("nan.txt", "0.01 0 0 0 nan 0 0\n");
   EXPECT_EQ(error_of([&] { read_imu_file(nan, {0.0}); }), nan + ":1: field 5 (dvel_x): 'nan' is not finite");
   const auto inf = write("inf.txt", "0.01 0 0 0 0 -inf 0\n");
   EXPECT_EQ(error_of([&] { read_imu_file(inf, {0.0}); }), inf + ":1: field 6 (dvel_y): '-inf' is not finite");
   const auto back = write("back.txt", "0.01 0 0 0 0 0 0\n0.02 0 0 0 0 0 0\n0.02 0 0 0 0 0 0\n");
-  EXPECT_NE(error_of([&] { read_imu_file(back, {0.0}); }).find(back + ":3: field 1 (time): 0.020000 does not increase"),
+  EXPECT_NE(error_of([&] {
+              read_imu_file(back, {0.0});
+            }).find(back + ":3: field 1 (time): 0.020000 does not increase"),
             std::string::npos);
   const auto early = write("early.txt", "0.01 0 0 0 0 0 0\n");
   EXPECT_NE(error_of([&] { read_imu_file(early, {5.0}); }).find("initial state's time"), std::string::npos);
   std::string gap_text;
-  for (int k = 1; k <= 10; ++k) gap_text += std::to_string(k * 0.01) + " 0 0 0 0 0 0\n";
+  for (int k = 1; k <= 10; ++k)
+    gap_text += std::to_string(k * 0.01) + " 0 0 0 0 0 0\n";
   gap_text += "0.5 0 0 0 0 0 0\n";
   const auto gap = write("gap.txt", gap_text);
   EXPECT_NE(error_of([&] { read_imu_file(gap, {0.0}); }).find(gap + ":11: field 1 (time): gap of 0.4 s"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { read_imu_file((dir_ / "missing.txt").string(), {0.0}); }).find("missing.txt: cannot open"),
+  EXPECT_NE(error_of([&] {
+              read_imu_file((dir_ / "missing.txt").string(), {0.0});
+            }).find("missing.txt: cannot open"),
             std::string::npos);
   const auto empty = write("empty.txt", "# nothing\n\n");
   EXPECT_EQ(error_of([&] { read_imu_file(empty, {0.0}); }), empty + ": no data rows");
   const auto huge = write("huge.txt", "0.01 1e999 0 0 0 0 0\n");
-  EXPECT_EQ(error_of([&] { read_imu_file(huge, {0.0}); }), huge + ":1: field 2 (dtheta_x): '1e999' is out of range");
+  EXPECT_EQ(error_of([&] { read_imu_file(huge, {0.0}); }),
+            huge + ":1: field 2 (dtheta_x): '1e999' is out of range");
 }
 
 TEST_F(IoTest, NavRecordParsingAndRoundTrip) {
@@ -98,7 +105,8 @@ TEST_F(IoTest, NavRecordParsingAndRoundTrip) {
   EXPECT_EQ(error_of([] { parse_nav_record("1,2,3", "--init"); }), "--init: expected 10 values, got 3");
   EXPECT_EQ(error_of([] { parse_nav_record("0,95,0,0,0,0,0,0,0,0", "--init"); }),
             "--init: latitude 95.000000 deg outside [-90, 90]");
-  EXPECT_EQ(error_of([] { parse_nav_record("0,x,0,0,0,0,0,0,0,0", "--init"); }), "--init: value 2: 'x' is not a number");
+  EXPECT_EQ(error_of([] { parse_nav_record("0,x,0,0,0,0,0,0,0,0", "--init"); }),
+            "--init: value 2: 'x' is not a number");
   const NavRecord back = to_record(r.t, to_state(r));
   EXPECT_NEAR(back.lat_deg, 45.5, 1e-13);
   EXPECT_NEAR(back.roll_deg, 10.0, 1e-12);

@@ -22,8 +22,8 @@ struct EigenSeedState {
   double lat_prev = 0, h_prev = 0, dt_prev = 1;
 };
 
-inline EigenSeedState eigen_seed_initial(const Eigen::Quaterniond& q_bn, const Eigen::Vector3d& v_n, double lat,
-                                         double lon, double h) {
+inline EigenSeedState eigen_seed_initial(const Eigen::Quaterniond& q_bn, const Eigen::Vector3d& v_n,
+                                         double lat, double lon, double h) {
   EigenSeedState s;
   s.q_bn = q_bn;
   s.v_n = s.v_n_prev = v_n;
@@ -36,7 +36,8 @@ inline EigenSeedState eigen_seed_initial(const Eigen::Quaterniond& q_bn, const E
 namespace detail {
 inline Eigen::Quaterniond rotvec_quat(const Eigen::Vector3d& phi) {
   const double angle = phi.norm();
-  if (angle < 1e-300) return Eigen::Quaterniond::Identity();
+  if (angle < 1e-300)
+    return Eigen::Quaterniond::Identity();
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, phi / angle));
 }
 inline double RM(double lat) {

@@ -32,7 +32,8 @@ TEST(Convert, EulerIsZyx) {
   const Vec3<double> fwd = rotate(q, Vec3<double>{1.0, 0.0, 0.0});
   EXPECT_NEAR(fwd.y, 1.0, 1e-15);
   // pitch 30° nose up: forward has a negative down component.
-  const Vec3<double> up = rotate(quat_from_euler(Euler<double>{0.0, 30 * kDeg, 0.0}), Vec3<double>{1.0, 0.0, 0.0});
+  const Vec3<double> up =
+      rotate(quat_from_euler(Euler<double>{0.0, 30 * kDeg, 0.0}), Vec3<double>{1.0, 0.0, 0.0});
   EXPECT_NEAR(up.z, -0.5, 1e-15);
 }
 

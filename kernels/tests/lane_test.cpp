@@ -33,7 +33,8 @@ TEST(SmallAngle, SeriesMatchClosedFormsAcrossTheSwitch) {
 TEST(SmallAngle, BatchLanesAreIndependent) {
   // Lane 0 zero rotation, lane 1 NaN (corrupt input), the others ordinary: only lane 1 may be NaN.
   alignas(64) double in[kLanes<Batch>];
-  for (std::size_t i = 0; i < kLanes<Batch>; ++i) in[i] = 0.01 * double(i * i);
+  for (std::size_t i = 0; i < kLanes<Batch>; ++i)
+    in[i] = 0.01 * double(i * i);
   in[0] = 0.0;
   in[1] = std::numeric_limits<double>::quiet_NaN();
   const auto [s, c] = half_sinc_cos(Batch::load_aligned(in));
@@ -68,7 +69,8 @@ TEST(Quat, RotvecMatchesDcmAndRotate) {
   const Mat3<double> R = Mat3<double>::identity() + sc * K + cc * (K * K);
   const Mat3<double> C = dcm_from_quat(q);
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(R(r, c), C(r, c), 1e-15);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(R(r, c), C(r, c), 1e-15);
 }
 
 }  // namespace

@@ -25,8 +25,7 @@ Increment<double> lane_increment(std::size_t lane, int k, double dt) {
     case 0:
       return {Vec3<double>{0.0, 0.0, 0.0}, Vec3<double>{0.0, 0.0, -9.8 * dt}, dt};
     case 1:  // tiny rates, near the small-angle switch of the series
-      return {Vec3<double>{1e-9, -2e-9, 5e-10} * dt * double(lane),
-              Vec3<double>{0.01, 0.0, -9.8} * dt, dt};
+      return {Vec3<double>{1e-9, -2e-9, 5e-10} * dt * double(lane), Vec3<double>{0.01, 0.0, -9.8} * dt, dt};
     case 2:  // 3 rad/s tumbling about a wandering axis
       return {Vec3<double>{3.0 * std::cos(0.7 * t), 3.0 * std::sin(0.7 * t), 1.0} * dt,
               Vec3<double>{2.0 * std::sin(t), 1.0, -9.0} * dt, dt};
@@ -51,7 +50,8 @@ void step(NavState<T>& s, const Increment<T>& in) {
 template <class Get>
 Batch gather(Get get) {
   alignas(64) double buf[L];
-  for (std::size_t i = 0; i < L; ++i) buf[i] = get(i);
+  for (std::size_t i = 0; i < L; ++i)
+    buf[i] = get(i);
   return Batch::load_aligned(buf);
 }
 
@@ -64,7 +64,8 @@ NavState<Batch> pack(const std::array<NavState<double>, L>& s) {
       int j = 0;
       auto copy = s[i];
       copy.for_each_field([&](double& src) {
-        if (j++ == field) buf[i] = src;
+        if (j++ == field)
+          buf[i] = src;
       });
     }
     dst = Batch::load_aligned(buf);
@@ -74,9 +75,11 @@ NavState<Batch> pack(const std::array<NavState<double>, L>& s) {
 }
 
 Increment<Batch> pack(const std::array<Increment<double>, L>& in) {
-  return {{gather([&](std::size_t i) { return in[i].dtheta.x; }), gather([&](std::size_t i) { return in[i].dtheta.y; }),
+  return {{gather([&](std::size_t i) { return in[i].dtheta.x; }),
+           gather([&](std::size_t i) { return in[i].dtheta.y; }),
            gather([&](std::size_t i) { return in[i].dtheta.z; })},
-          {gather([&](std::size_t i) { return in[i].dvel.x; }), gather([&](std::size_t i) { return in[i].dvel.y; }),
+          {gather([&](std::size_t i) { return in[i].dvel.x; }),
+           gather([&](std::size_t i) { return in[i].dvel.y; }),
            gather([&](std::size_t i) { return in[i].dvel.z; })},
           gather([&](std::size_t i) { return in[i].dt; })};
 }
@@ -88,7 +91,8 @@ Quat<double> lane_q(const NavState<Batch>& s, std::size_t i) {
 TEST(SeedLanes, ScalarAndBatchAgreeAfter10kSteps) {
   const double dt = 0.01;
   std::array<NavState<double>, L> scalar;
-  for (std::size_t i = 0; i < L; ++i) scalar[i] = lane_initial(i);
+  for (std::size_t i = 0; i < L; ++i)
+    scalar[i] = lane_initial(i);
   NavState<Batch> batch = pack(scalar);
   for (int k = 0; k < 10000; ++k) {
     std::array<Increment<double>, L> in;
@@ -112,19 +116,22 @@ TEST(SeedLanes, ScalarAndBatchAgreeAfter10kSteps) {
 TEST(SeedLanes, CorruptLaneDisturbsNoNeighbour) {
   const double dt = 0.01;
   std::array<NavState<double>, L> init;
-  for (std::size_t i = 0; i < L; ++i) init[i] = lane_initial(i);
+  for (std::size_t i = 0; i < L; ++i)
+    init[i] = lane_initial(i);
   NavState<Batch> clean = pack(init), dirty = pack(init);
   const double bad[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
   for (int k = 0; k < 1000; ++k) {
     std::array<Increment<double>, L> in;
-    for (std::size_t i = 0; i < L; ++i) in[i] = lane_increment(i, k, dt);
+    for (std::size_t i = 0; i < L; ++i)
+      in[i] = lane_increment(i, k, dt);
     step(clean, pack(in));
     in[2].dtheta.y = bad[k % 2];  // lane 2 gets NaN and Inf alternately
     in[3].dt = 0.0;               // lane 3 gets a zero interval (division by Δt_prev next step)
     step(dirty, pack(in));
   }
   for (std::size_t i = 0; i < L; ++i) {
-    if (i == 2 || i == 3) continue;
+    if (i == 2 || i == 3)
+      continue;
     EXPECT_EQ(lane_get(dirty.lat, i), lane_get(clean.lat, i)) << "lane " << i;
     EXPECT_EQ(lane_get(dirty.v_n.y, i), lane_get(clean.v_n.y, i)) << "lane " << i;
     EXPECT_EQ(lane_get(dirty.q_bn.z, i), lane_get(clean.q_bn.z, i)) << "lane " << i;

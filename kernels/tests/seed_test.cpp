@@ -25,7 +25,8 @@ TEST_P(SeedStationary, OneHourAt100HzStaysPut) {
   const Quat<double> q0 = quat_from_euler(Euler<double>{2 * kDeg, -3 * kDeg, 130 * kDeg});
   const Increment<double> in = test::resting_increment(q0, lat, h, dt);
   NavState<double> s = NavState<double>::initial(q0, Vec3<double>::zero(), lat, lon, h);
-  for (int k = 0; k < 360000; ++k) step(s, in);
+  for (int k = 0; k < 360000; ++k)
+    step(s, in);
   const auto r = wgs84::radii(lat);
   EXPECT_LT(std::abs(s.lat - lat) * (r.R_M + h), 1e-3);
   EXPECT_LT(std::abs(s.lon - lon) * (r.R_N + h) * std::cos(lat), 1e-3);
@@ -48,7 +49,8 @@ TEST(Seed, WorkedExampleAlignedWithNedMovingEast) {
   const Increment<double> in{e.w_in_n() * dt, f * dt, dt};
   NavState<double> s = NavState<double>::initial(Quat<double>::identity(), v, lat, lon, h);
   const int n = 100 * 600;  // 10 minutes
-  for (int k = 0; k < n; ++k) step(s, in);
+  for (int k = 0; k < n; ++k)
+    step(s, in);
   EXPECT_LT(test::attitude_error(s.q_bn, Quat<double>::identity()), 1e-9);
   EXPECT_NEAR(s.v_n.y, vE, 1e-6);
   EXPECT_NEAR(s.v_n.x, 0.0, 1e-6);
@@ -64,10 +66,12 @@ TEST(Seed, OneStepAgreesWithPlainEigen) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 200; ++trial) {
-    const double lat = 85 * kDeg * u(rng), lon = 3 * u(rng), h = 5000 * (1 + u(rng)), dt = 0.005 * (1.5 + u(rng));
+    const double lat = 85 * kDeg * u(rng), lon = 3 * u(rng), h = 5000 * (1 + u(rng)),
+                 dt = 0.005 * (1.5 + u(rng));
     const Quat<double> q = quat_from_euler(Euler<double>{3 * u(rng), 1.5 * u(rng), 3 * u(rng)});
     const Vec3<double> v{300 * u(rng), 300 * u(rng), 20 * u(rng)};
-    const Vec3<double> dth{0.02 * u(rng), 0.02 * u(rng), 0.02 * u(rng)}, dv{0.1 * u(rng), 0.1 * u(rng), -0.05};
+    const Vec3<double> dth{0.02 * u(rng), 0.02 * u(rng), 0.02 * u(rng)},
+        dv{0.1 * u(rng), 0.1 * u(rng), -0.05};
     NavState<double> s = NavState<double>::initial(q, v, lat, lon, h);
     s.dtheta_prev = {0.02 * u(rng), 0.02 * u(rng), 0.02 * u(rng)};
     s.dvel_prev = {0.1 * u(rng), 0.1 * u(rng), -0.05};
@@ -76,7 +80,8 @@ TEST(Seed, OneStepAgreesWithPlainEigen) {
     s.h_prev = h + u(rng);
     s.dt_prev = 0.005 * (1.5 + u(rng));
 
-    baseline::EigenSeedState b = baseline::eigen_seed_initial({q.w, q.x, q.y, q.z}, {v.x, v.y, v.z}, lat, lon, h);
+    baseline::EigenSeedState b =
+        baseline::eigen_seed_initial({q.w, q.x, q.y, q.z}, {v.x, v.y, v.z}, lat, lon, h);
     b.dtheta_prev = {s.dtheta_prev.x, s.dtheta_prev.y, s.dtheta_prev.z};
     b.dvel_prev = {s.dvel_prev.x, s.dvel_prev.y, s.dvel_prev.z};
     b.v_n_prev = {s.v_n_prev.x, s.v_n_prev.y, s.v_n_prev.z};
@@ -99,11 +104,13 @@ TEST(Seed, OneStepAgreesWithPlainEigen) {
 }
 
 TEST(Seed, NonUniformStepsUseTheirOwnIntervals) {
-  // Alternating 5 ms / 15 ms samples of a resting IMU: the time-tagged Δt (not a fixed rate) keeps it at rest.
+  // Alternating 5 ms / 15 ms samples of a resting IMU: the time-tagged Δt (not a fixed rate) keeps it at
+  // rest.
   const double lat = 45 * kDeg, h = 0.0;
   const Quat<double> q0 = quat_from_euler(Euler<double>{0.0, 0.0, 0.5});
   NavState<double> s = NavState<double>::initial(q0, Vec3<double>::zero(), lat, 0.0, h);
-  for (int k = 0; k < 36000; ++k) step(s, test::resting_increment(q0, lat, h, k % 2 ? 0.005 : 0.015));
+  for (int k = 0; k < 36000; ++k)
+    step(s, test::resting_increment(q0, lat, h, k % 2 ? 0.005 : 0.015));
   EXPECT_LT(std::hypot(s.v_n.x, s.v_n.y), 1e-8);
   EXPECT_LT(test::attitude_error(s.q_bn, q0), 1e-10);
 }

@@ -18,8 +18,8 @@ struct ImuRecord {
 };
 
 struct ImuReadOptions {
-  double t0;                ///< time of the initial state: the first interval is (t0, t_1]
-  double max_gap = 5.0;     ///< an interval longer than this many times the median interval is an error
+  double t0;             ///< time of the initial state: the first interval is (t0, t_1]
+  double max_gap = 5.0;  ///< an interval longer than this many times the median interval is an error
 };
 
 /// Reads and checks the whole file: column count, finite numbers, strictly increasing time, no gaps.

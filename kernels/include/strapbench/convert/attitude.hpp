@@ -29,7 +29,8 @@ inline Euler<T> euler_from_dcm(const Mat3<T>& C_bn) {
   using std::atan2;
   using std::sqrt;
   const T c21 = C_bn.m[2][1], c22 = C_bn.m[2][2];
-  return {atan2(c21, c22), atan2(-C_bn.m[2][0], sqrt(c21 * c21 + c22 * c22)), atan2(C_bn.m[1][0], C_bn.m[0][0])};
+  return {atan2(c21, c22), atan2(-C_bn.m[2][0], sqrt(c21 * c21 + c22 * c22)),
+          atan2(C_bn.m[1][0], C_bn.m[0][0])};
 }
 template <class T>
 inline Euler<T> euler_from_quat(const Quat<T>& q_bn) {
@@ -55,10 +56,10 @@ inline Quat<T> quat_from_dcm(const Mat3<T>& C) {
     return Quat<T>{T(0.5) * u2 * T(0.5), a * inv, b * inv, c * inv};
   };
   // Each candidate lists (pivot, then the three others), then is reordered into (w, x, y, z).
-  const Quat<T> qw = form(d0, s21, s02, s10);                    // (w; x, y, z)
-  const Quat<T> px = form(d1, s21, a01, a02);                    // (x; w, y, z)
-  const Quat<T> py = form(d2, s02, a01, a12);                    // (y; w, x, z)
-  const Quat<T> pz = form(d3, s10, a02, a12);                    // (z; w, x, y)
+  const Quat<T> qw = form(d0, s21, s02, s10);  // (w; x, y, z)
+  const Quat<T> px = form(d1, s21, a01, a02);  // (x; w, y, z)
+  const Quat<T> py = form(d2, s02, a01, a12);  // (y; w, x, z)
+  const Quat<T> pz = form(d3, s10, a02, a12);  // (z; w, x, y)
   const Quat<T> qx{px.x, px.w, px.y, px.z}, qy{py.x, py.y, py.w, py.z}, qz{pz.x, pz.y, pz.z, pz.w};
   const auto w_best = (d0 >= d1) && (d0 >= d2) && (d0 >= d3);
   const auto x_best = (d1 >= d2) && (d1 >= d3);

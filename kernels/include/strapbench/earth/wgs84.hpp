@@ -10,18 +10,18 @@
 
 namespace strapbench::wgs84 {
 
-inline constexpr double kA = 6378137.0;                  ///< semi-major axis [m] (NIMA TR8350.2)
-inline constexpr double kF = 1.0 / 298.257223563;        ///< flattening
-inline constexpr double kE2 = kF * (2.0 - kF);           ///< first eccentricity squared
-inline constexpr double kB = kA * (1.0 - kF);            ///< semi-minor axis [m]
-inline constexpr double kOmegaE = 7.292115e-5;           ///< Earth rotation rate ω_e [rad/s]
-inline constexpr double kGM = 3.986004418e14;            ///< gravitational constant [m³/s²]
+inline constexpr double kA = 6378137.0;            ///< semi-major axis [m] (NIMA TR8350.2)
+inline constexpr double kF = 1.0 / 298.257223563;  ///< flattening
+inline constexpr double kE2 = kF * (2.0 - kF);     ///< first eccentricity squared
+inline constexpr double kB = kA * (1.0 - kF);      ///< semi-minor axis [m]
+inline constexpr double kOmegaE = 7.292115e-5;     ///< Earth rotation rate ω_e [rad/s]
+inline constexpr double kGM = 3.986004418e14;      ///< gravitational constant [m³/s²]
 
 // Normal gravity series (Torge, Geodesy, 1989; coefficients as used by KF-GINS and many open GNSS/INS codes):
 //   γ(φ, h) = γ_a (1 + c1 sin²φ + c2 sin⁴φ) + h (c3 sin²φ + c4) + c5 h²
-// γ_a is GRS80's equatorial gravity; WGS84's closed Somigliana form differs from it by ≈ 1.4e-6 m/s², far below
-// what any kernel comparison here can see, since kernels and references share this one model. The h terms are
-// the free-air gradient with its latitude and second-order corrections; valid for |h| ≲ 20 km.
+// γ_a is GRS80's equatorial gravity; WGS84's closed Somigliana form differs from it by ≈ 1.4e-6 m/s², far
+// below what any kernel comparison here can see, since kernels and references share this one model. The h
+// terms are the free-air gradient with its latitude and second-order corrections; valid for |h| ≲ 20 km.
 inline constexpr double kGammaA = 9.7803267715;
 inline constexpr double kG1 = 0.0052790414;
 inline constexpr double kG2 = 0.0000232718;

@@ -32,15 +32,21 @@ template <class T>
 inline constexpr std::size_t kLanes = LaneTraits<T>::size;
 
 // --- select: per-lane choice. For double it is a plain conditional (compiles to a blend/cmov). ---
-inline double select(bool cond, double a, double b) { return cond ? a : b; }
+inline double select(bool cond, double a, double b) {
+  return cond ? a : b;
+}
 using xsimd::select;
 
 // --- sincos: one call for both, so that the batch path never falls back to scalar sin/cos. ---
-inline std::pair<double, double> sincos(double x) { return {std::sin(x), std::cos(x)}; }
+inline std::pair<double, double> sincos(double x) {
+  return {std::sin(x), std::cos(x)};
+}
 using xsimd::sincos;
 
 // --- extraction of one lane (tests, I/O); the scalar overload makes generic code uniform. ---
-inline double lane_get(double x, std::size_t /*lane*/) { return x; }
+inline double lane_get(double x, std::size_t /*lane*/) {
+  return x;
+}
 template <class A>
 inline double lane_get(const xsimd::batch<double, A>& x, std::size_t lane) {
   alignas(64) double buf[xsimd::batch<double, A>::size];
@@ -49,7 +55,9 @@ inline double lane_get(const xsimd::batch<double, A>& x, std::size_t lane) {
 }
 
 /// A lane mask is finite if the value is neither NaN nor Inf.
-inline bool lane_isfinite(double x) { return std::isfinite(x); }
+inline bool lane_isfinite(double x) {
+  return std::isfinite(x);
+}
 template <class A>
 inline auto lane_isfinite(const xsimd::batch<double, A>& x) {
   return xsimd::isfinite(x);

@@ -30,28 +30,32 @@ template <class T>
 inline Mat3<T> operator*(const Mat3<T>& A, const Mat3<T>& B) {
   Mat3<T> C;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) C.m[r][c] = A.m[r][0] * B.m[0][c] + A.m[r][1] * B.m[1][c] + A.m[r][2] * B.m[2][c];
+    for (int c = 0; c < 3; ++c)
+      C.m[r][c] = A.m[r][0] * B.m[0][c] + A.m[r][1] * B.m[1][c] + A.m[r][2] * B.m[2][c];
   return C;
 }
 template <class T>
 inline Mat3<T> operator+(const Mat3<T>& A, const Mat3<T>& B) {
   Mat3<T> C;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) C.m[r][c] = A.m[r][c] + B.m[r][c];
+    for (int c = 0; c < 3; ++c)
+      C.m[r][c] = A.m[r][c] + B.m[r][c];
   return C;
 }
 template <class T>
 inline Mat3<T> operator*(const std::type_identity_t<T>& s, const Mat3<T>& A) {
   Mat3<T> C;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) C.m[r][c] = s * A.m[r][c];
+    for (int c = 0; c < 3; ++c)
+      C.m[r][c] = s * A.m[r][c];
   return C;
 }
 template <class T>
 inline Mat3<T> transpose(const Mat3<T>& A) {
   Mat3<T> C;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) C.m[r][c] = A.m[c][r];
+    for (int c = 0; c < 3; ++c)
+      C.m[r][c] = A.m[c][r];
   return C;
 }
 
