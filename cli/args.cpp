@@ -16,7 +16,7 @@ Args::Args(int argc, char** argv, int first, const std::vector<std::string>& fla
     std::string name = a.substr(2), value;
     if (const auto eq = name.find('='); eq != std::string::npos) {
       value = name.substr(eq + 1);
-      name = name.substr(0, eq);
+      name.resize(eq);
     } else if (std::find(flags.begin(), flags.end(), name) != flags.end()) {
       value = "1";
     } else {

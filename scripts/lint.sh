@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Style and static checks over all code: clang-format (must be clean), clang-tidy with the root .clang-tidy.
+# Needs a configured release build (compile_commands.json): ./scripts/test.sh or cmake --preset release.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mapfile -t files < <(git ls-files '*.cpp' '*.hpp')
+clang-format --dry-run --Werror "${files[@]}"
+mapfile -t sources < <(git ls-files '*.cpp')
+clang-tidy -p build/release --quiet "${sources[@]}" 2>/dev/null | grep -E "(warning|error):" && exit 1
+echo "lint: clean"
