@@ -5,8 +5,12 @@
 
 #include <string_view>
 
+#include "strapbench/kernels/dcm.hpp"
+#include "strapbench/kernels/high_order.hpp"
 #include "strapbench/kernels/kernel_info.hpp"
+#include "strapbench/kernels/multi_sample.hpp"
 #include "strapbench/kernels/seed.hpp"
+#include "strapbench/kernels/seed_variants.hpp"
 
 namespace strapbench {
 
@@ -15,7 +19,15 @@ struct KernelList {
   static constexpr int size = sizeof...(K);
 };
 
-using Catalogue = KernelList<SeedKernel>;
+using Catalogue =
+    KernelList<SeedKernel,  // first: the reference every report compares against
+               SeedConingNone, SeedSculNone, SeedRotationExact, SeedZetaMid, SeedQuatSeries2, SeedQuatSeries4,
+               SeedDcm, SeedGravityPrevious, SeedGravityTwoPass, SeedPositionRectangular,
+               SeedPositionTrapezoidal,
+               SeedPositionQne,  // one-axis variations of seed
+               Quat2, Quat3, Quat4, Quat5, Quat2Series2, Quat4Series4, Quat2Qne,  // N-sample quaternion
+               Dcm4Exact, Dcm4Exp3, Dcm4Exp3Ortho16, Dcm4Exp2, Dcm4Exp1,          // 4-sample DCM
+               Taylor4>;                                                          // high order
 
 namespace detail {
 template <class F, class... K>

@@ -29,16 +29,30 @@ struct NavState {
   // - C_bn: the DCM kernels integrate the DCM itself, so that the truncation of the matrix exponential and
   //   the loss of orthogonality between re-orthonormalizations are what they are; converting to and from
   //   q_bn every update would re-orthonormalize every update and hide both. They write q_bn from it.
-  // - dcm_phase: updates since the last re-orthonormalization (a lane value, so that the period needs no branch).
-  // - q_ne: the pole-safe position kernels' position (convert/ne_quaternion.hpp); they write lat, lon from it.
-  Mat3<T> C_bn;   ///< body to NED
-  T dcm_phase;    ///< [updates]
-  Quat<T> q_ne;   ///< q_n^e of a wander-azimuth frame sharing NED's down axis (α = 0 at initial())
+  // - dcm_phase: updates since the last re-orthonormalization (a lane value, so that the period needs no
+  // branch).
+  // - q_ne: the pole-safe position kernels' position (convert/ne_quaternion.hpp); they write lat, lon from
+  // it.
+  Mat3<T> C_bn;  ///< body to NED
+  T dcm_phase;   ///< [updates]
+  Quat<T> q_ne;  ///< q_n^e of a wander-azimuth frame sharing NED's down axis (α = 0 at initial())
 
   /// A state at rest in its history: see above.
   static NavState initial(const Quat<T>& q_bn, const Vec3<T>& v_n, const T& lat, const T& lon, const T& h) {
-    return {q_bn,   v_n, lat, lon, h, Vec3<T>::zero(), Vec3<T>::zero(), v_n, lat, h, T(1.0), dcm_from_quat(q_bn),
-            T(0.0), quat_ne_from_geodetic(lat, lon)};
+    return {q_bn,
+            v_n,
+            lat,
+            lon,
+            h,
+            Vec3<T>::zero(),
+            Vec3<T>::zero(),
+            v_n,
+            lat,
+            h,
+            T(1.0),
+            dcm_from_quat(q_bn),
+            T(0.0),
+            quat_ne_from_geodetic(lat, lon)};
   }
 
   /// Calls f(T&) on every lane value, in a fixed order (the batch engine's structure-of-arrays layout).
@@ -48,7 +62,8 @@ struct NavState {
     f(dtheta_prev.x), f(dtheta_prev.y), f(dtheta_prev.z), f(dvel_prev.x), f(dvel_prev.y), f(dvel_prev.z);
     f(v_n_prev.x), f(v_n_prev.y), f(v_n_prev.z), f(lat_prev), f(h_prev), f(dt_prev);
     for (auto& row : C_bn.m)
-      for (T& c : row) f(c);
+      for (T& c : row)
+        f(c);
     f(dcm_phase), f(q_ne.w), f(q_ne.x), f(q_ne.y), f(q_ne.z);
   }
   static constexpr int kFields = 36;

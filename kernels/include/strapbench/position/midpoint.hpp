@@ -1,7 +1,8 @@
 // Position update with mid-point means, in the order h, φ, λ (NOTES.md §6).
 #pragma once
 
-#include "strapbench/earth/wgs84.hpp"
+#include "strapbench/earth/local_terms.hpp"
+#include "strapbench/nav/state.hpp"
 
 namespace strapbench::position {
 
@@ -27,5 +28,21 @@ inline Geodetic<T> midpoint(const Geodetic<T>& p, const Vec3<T>& v_prev, const V
   const T lon = p.lon + v_bar.y * dt / ((R_N + h_bar) * c);
   return {lat, lon, h};
 }
+
+}  // namespace strapbench::position
+
+// ---- Position policies: (lat, lon, h) at t_k from the state at t_{k−1} and v_k. ----
+
+namespace strapbench::position {
+
+/// The seed's mid-point update above, R_M from the velocity algorithm's mid-point Earth terms.
+/// At a pole: 1/cos φ̄ is infinite (Inf/NaN longitude) and φ may step past ±90°.
+struct Midpoint {
+  template <class T>
+  static Geodetic<T> update(NavState<T>& s, const Vec3<T>& v_new, const T& dt,
+                            const LocalEarth<T>& /*e_prev*/, const LocalEarth<T>& e_mid) {
+    return midpoint<T>({s.lat, s.lon, s.h}, s.v_n, v_new, dt, e_mid.radii.R_M);
+  }
+};
 
 }  // namespace strapbench::position

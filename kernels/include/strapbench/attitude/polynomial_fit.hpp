@@ -1,0 +1,76 @@
+// Polynomial fit of a rate over one update from its N sample increments: with τ = (t − t_{k−1})/T ∈ [0, 1]
+// and r(τ) = Σ_{j<N} c_j τ^j, the N equations ∫_{(i−1)/N}^{i/N} r dτ = Δ_i fix c exactly (Miller, JGCD 6(4),
+// 1983, and the N-sample algorithms built on it). The samples of one update are taken as equally spaced.
+// The fit's inverse matrix is a compile-time constant; c = A⁻¹ Δ in units of the increments (rad, m/s).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <span>
+
+#include "strapbench/lane/vec3.hpp"
+
+namespace strapbench::polyfit {
+
+template <int N>
+struct FitMatrix {
+  double inv[N][N];
+};
+
+/// A_ij = ((i+1)/N)^{j+1} − (i/N)^{j+1}) / (j+1), inverted by Gauss–Jordan with partial pivoting.
+template <int N>
+constexpr FitMatrix<N> make_fit_inverse() {
+  double a[N][2 * N] = {};
+  for (int i = 0; i < N; ++i) {
+    double lo = double(i) / N, hi = double(i + 1) / N, plo = lo, phi = hi;
+    for (int j = 0; j < N; ++j) {
+      a[i][j] = (phi - plo) / (j + 1);
+      plo *= lo;
+      phi *= hi;
+    }
+    a[i][N + i] = 1.0;
+  }
+  for (int c = 0; c < N; ++c) {
+    int p = c;
+    for (int r = c + 1; r < N; ++r)
+      if ((a[r][c] < 0 ? -a[r][c] : a[r][c]) > (a[p][c] < 0 ? -a[p][c] : a[p][c]))
+        p = r;
+    for (int k = 0; k < 2 * N; ++k) {
+      const double t = a[c][k];
+      a[c][k] = a[p][k];
+      a[p][k] = t;
+    }
+    const double d = a[c][c];
+    for (int k = 0; k < 2 * N; ++k)
+      a[c][k] /= d;
+    for (int r = 0; r < N; ++r) {
+      if (r == c)
+        continue;
+      const double f = a[r][c];
+      for (int k = 0; k < 2 * N; ++k)
+        a[r][k] -= f * a[c][k];
+    }
+  }
+  FitMatrix<N> out{};
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j)
+      out.inv[i][j] = a[i][N + j];
+  return out;
+}
+
+template <int N>
+inline constexpr FitMatrix<N> kFitInverse = make_fit_inverse<N>();
+
+/// Coefficients c_j (j < N) of the fitted rate from the N increments, each given by `get(i)`.
+template <int N, class T, class Get>
+inline std::array<Vec3<T>, N> fit(Get&& get) {
+  std::array<Vec3<T>, N> c;
+  for (int j = 0; j < N; ++j) {
+    c[j] = T(kFitInverse<N>.inv[j][0]) * get(0);
+    for (int i = 1; i < N; ++i)
+      c[j] += T(kFitInverse<N>.inv[j][i]) * get(i);
+  }
+  return c;
+}
+
+}  // namespace strapbench::polyfit

@@ -1,0 +1,70 @@
+// High-order attitude algorithm: fit the body rate over the update with a polynomial of degree N−1 (exact
+// for the N increments, attitude/polynomial_fit.hpp) and integrate dq/dτ = ½ q ⊗ ω(τ) with that rate by its
+// Taylor series to degree M — Picard iteration solved exactly in the monomial basis, the functional-iteration
+// idea of Wu's iNavFIter (Y. Wu, IEEE Trans. AES 56(3), 2020) with monomials instead of Chebyshev
+// polynomials:
+//   a_0 = 1,  a_{j+1} = 1/(2(j+1)) Σ_i a_{j−i} ⊗ c_i,   q_{b(k)}^{b(k−1)} = Σ_{j≤M} a_j.
+// Errors: the fit (zero when ω is a polynomial of degree < N) and the truncation, (|ϕ|/2)^{M+1}/(M+1)!
+// relative (< 1e-16 for |ϕ| < 0.6 rad per update with M = 12). Classical coning drift measured ∝ h^{2N}
+// with a smaller constant than the compressed N-sample form (kernels/tests/high_order_test.cpp).
+// Cost, N = 4, M = 12: ≈ 42 quaternion-by-vector products + the fit, ≈ 1000 flops against ≈ 60 for the
+// 4-sample compressed form; no transcendental function.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <span>
+
+#include "strapbench/attitude/polynomial_fit.hpp"
+#include "strapbench/lane/quat.hpp"
+#include "strapbench/nav/epoch.hpp"
+#include "strapbench/nav/increment.hpp"
+#include "strapbench/nav/state.hpp"
+
+namespace strapbench::attitude {
+
+/// a ⊗ (0, v).
+template <class T>
+inline Quat<T> mul_pure(const Quat<T>& a, const Vec3<T>& v) {
+  return {-(a.x * v.x + a.y * v.y + a.z * v.z), a.w * v.x + a.y * v.z - a.z * v.y,
+          a.w * v.y - a.x * v.z + a.z * v.x, a.w * v.z + a.x * v.y - a.y * v.x};
+}
+
+/// q_{b(1)}^{b(0)} of the rate Σ c_i τ^i over τ ∈ [0, 1], Taylor series to degree M.
+template <int N, int M, class T>
+inline Quat<T> taylor_body_quat(const std::array<Vec3<T>, N>& c) {
+  std::array<Quat<T>, M + 1> a;
+  a[0] = Quat<T>::identity();
+  Quat<T> sum = a[0];
+  for (int j = 0; j < M; ++j) {
+    Quat<T> acc = mul_pure(a[j], c[0]);
+    for (int i = 1; i < N && i <= j; ++i) {
+      const Quat<T> t = mul_pure(a[j - i], c[i]);
+      acc = {acc.w + t.w, acc.x + t.x, acc.y + t.y, acc.z + t.z};
+    }
+    const T f = T(0.5 / double(j + 1));
+    a[j + 1] = {f * acc.w, f * acc.x, f * acc.y, f * acc.z};
+    sum = {sum.w + a[j + 1].w, sum.x + a[j + 1].x, sum.y + a[j + 1].y, sum.z + a[j + 1].z};
+  }
+  return sum;
+}
+
+template <int N, int M = 12, Epoch Z = Epoch::midpoint>
+struct PolynomialTaylor {
+  static constexpr Epoch kZeta = Z;
+
+  template <class T>
+  static Vec3<T> to_nav(const NavState<T>& s, const Vec3<T>& v_b) {
+    return rotate(s.q_bn, v_b);
+  }
+
+  template <class T, std::size_t K>
+  static void update(NavState<T>& s, std::span<const Increment<T>, K> in, const Vec3<T>& zeta) {
+    static_assert(K == std::size_t(N), "the update must carry exactly N samples");
+    const auto c = polyfit::fit<N, T>([&](int i) { return in[i].dtheta; });
+    const Quat<T> q_b = taylor_body_quat<N, M>(c);
+    s.q_bn = normalized(quat_from_rotvec(-zeta) * (s.q_bn * q_b));
+  }
+};
+
+}  // namespace strapbench::attitude

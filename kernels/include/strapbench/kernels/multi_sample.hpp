@@ -1,0 +1,61 @@
+// N-sample quaternion kernels: N-sample compressed coning and sculling, ζ at the two-pass mid-point,
+// gravity/Coriolis by two-pass predict–correct, mid-point position; one navigation update per N samples.
+#pragma once
+
+#include "strapbench/attitude/quaternion_attitude.hpp"
+#include "strapbench/kernels/composed.hpp"
+#include "strapbench/kernels/kernel_info.hpp"
+#include "strapbench/position/ne_quaternion.hpp"
+#include "strapbench/velocity/velocity_algorithm.hpp"
+
+namespace strapbench {
+
+template <int N, class Q = rotvec::Exact, class Position = position::Midpoint>
+using QuatMultiSample = Composed<N, attitude::Quaternion<coning::MultiSample<N>, Q, Epoch::midpoint>,
+                                 velocity::Algorithm<sculling::MultiSample<N>, gravity::TwoPass>, Position>;
+
+inline constexpr std::string_view kMultiSampleSource =
+    "Ignagni, JGCD 13(2), 1990 (coning); Savage, JGCD 21(1-2), 1998 (sculling, mid-point terms)";
+
+struct Quat2 : QuatMultiSample<2> {
+  static constexpr KernelInfo kInfo{
+      "quat2", "2-sample quaternion, 2-sample sculling, two-pass mid-point", kMultiSampleSource, 4, 4,
+      kSamples};
+};
+struct Quat3 : QuatMultiSample<3> {
+  static constexpr KernelInfo kInfo{
+      "quat3", "3-sample quaternion, 3-sample sculling, two-pass mid-point", kMultiSampleSource, 6, 6,
+      kSamples};
+};
+struct Quat4 : QuatMultiSample<4> {
+  static constexpr KernelInfo kInfo{
+      "quat4", "4-sample quaternion, 4-sample sculling, two-pass mid-point", kMultiSampleSource, 8, 8,
+      kSamples};
+};
+struct Quat5 : QuatMultiSample<5> {
+  static constexpr KernelInfo kInfo{
+      "quat5", "5-sample quaternion, 5-sample sculling, two-pass mid-point", kMultiSampleSource, 10, 10,
+      kSamples};
+};
+struct Quat2Series2 : QuatMultiSample<2, rotvec::Series2> {
+  static constexpr KernelInfo kInfo{"quat2-series2",
+                                    "quat2 with the 2nd-order quaternion series (embedded style)",
+                                    kMultiSampleSource,
+                                    2,
+                                    4,
+                                    kSamples};
+};
+struct Quat4Series4 : QuatMultiSample<4, rotvec::Series4> {
+  static constexpr KernelInfo kInfo{"quat4-series4",
+                                    "quat4 with the 4th-order quaternion series (embedded style)",
+                                    kMultiSampleSource,
+                                    4,
+                                    8,
+                                    kSamples};
+};
+struct Quat2Qne : QuatMultiSample<2, rotvec::Exact, position::NeQuaternion> {
+  static constexpr KernelInfo kInfo{
+      "quat2-qne", "quat2 with the pole-safe position quaternion q_ne", kMultiSampleSource, 4, 4, kSamples};
+};
+
+}  // namespace strapbench

@@ -1,0 +1,155 @@
+// One-axis variations of `seed`: each changes exactly one of its algorithms (the rest as seed.hpp), so that a
+// difference against `seed` in the validation report is that algorithm's alone.
+#pragma once
+
+#include "strapbench/attitude/dcm_attitude.hpp"
+#include "strapbench/attitude/quaternion_attitude.hpp"
+#include "strapbench/kernels/composed.hpp"
+#include "strapbench/kernels/kernel_info.hpp"
+#include "strapbench/position/ne_quaternion.hpp"
+#include "strapbench/position/rectangular.hpp"
+#include "strapbench/position/trapezoidal.hpp"
+#include "strapbench/velocity/velocity_algorithm.hpp"
+
+namespace strapbench {
+
+namespace seed_parts {
+using Attitude = attitude::Quaternion<coning::OnePlusPrevious, rotvec::Exact, Epoch::previous>;
+using Velocity = velocity::Algorithm<sculling::OnePlusPrevious<>, gravity::ExtrapolatedMid>;
+using Position = position::Midpoint;
+inline constexpr std::string_view kSource = "NOTES.md sections 4-6";
+}  // namespace seed_parts
+
+/// `seed` rebuilt from the policies; equal to SeedKernel (kernels/tests/catalogue_test.cpp). Not listed.
+struct SeedComposed : Composed<1, seed_parts::Attitude, seed_parts::Velocity, seed_parts::Position> {
+  static constexpr KernelInfo kInfo{"seed-composed", "seed from the policies", seed_parts::kSource, 4, 4, 1};
+};
+
+struct SeedConingNone
+    : Composed<1, attitude::Quaternion<coning::None>, seed_parts::Velocity, seed_parts::Position> {
+  static constexpr KernelInfo kInfo{"seed-coning-none",
+                                    "seed without coning compensation (phi = dtheta)",
+                                    "NOTES.md sections 4-6; uncompensated rotation vector",
+                                    2,
+                                    4,
+                                    kSamples};
+};
+
+struct SeedSculNone
+    : Composed<1, seed_parts::Attitude, velocity::Algorithm<sculling::None<>, gravity::ExtrapolatedMid>,
+               seed_parts::Position> {
+  static constexpr KernelInfo kInfo{"seed-sculling-none",
+                                    "seed without sculling compensation (rotation term kept)",
+                                    "NOTES.md section 5 without its 1/12 term",
+                                    4,
+                                    2,
+                                    kSamples};
+};
+
+struct SeedRotationExact
+    : Composed<1, seed_parts::Attitude,
+               velocity::Algorithm<sculling::OnePlusPrevious<rotation::Exact>, gravity::ExtrapolatedMid>,
+               seed_parts::Position> {
+  static constexpr KernelInfo kInfo{
+      "seed-rotation-exact",
+      "seed with the closed-form rotation term (exact for constant rate and force)",
+      "Savage, JGCD 21(2), 1998 (velocity rotation compensation)",
+      4,
+      4,
+      kSamples};
+};
+
+struct SeedZetaMid
+    : Composed<1, attitude::Quaternion<coning::OnePlusPrevious, rotvec::Exact, Epoch::midpoint>,
+               seed_parts::Velocity, seed_parts::Position> {
+  static constexpr KernelInfo kInfo{"seed-zeta-mid",
+                                    "seed with the attitude's zeta at the mid-point",
+                                    "NOTES.md section 4 (erratum: mid-point is more accurate)",
+                                    4,
+                                    4,
+                                    kSamples};
+};
+
+struct SeedQuatSeries2 : Composed<1, attitude::Quaternion<coning::OnePlusPrevious, rotvec::Series2>,
+                                  seed_parts::Velocity, seed_parts::Position> {
+  static constexpr KernelInfo kInfo{"seed-quat-series2",
+                                    "seed with a 2nd-order series for q(phi)",
+                                    "NOTES.md section 4; truncated quaternion series",
+                                    2,
+                                    4,
+                                    kSamples};
+};
+
+struct SeedQuatSeries4 : Composed<1, attitude::Quaternion<coning::OnePlusPrevious, rotvec::Series4>,
+                                  seed_parts::Velocity, seed_parts::Position> {
+  static constexpr KernelInfo kInfo{"seed-quat-series4",
+                                    "seed with a 4th-order series for q(phi)",
+                                    "NOTES.md section 4; truncated quaternion series",
+                                    4,
+                                    4,
+                                    kSamples};
+};
+
+struct SeedDcm : Composed<1, attitude::Dcm<coning::OnePlusPrevious, dcm::Rodrigues, 1>, seed_parts::Velocity,
+                          seed_parts::Position> {
+  static constexpr KernelInfo kInfo{
+      "seed-dcm",
+      "seed with the DCM (exact Rodrigues, orthonormalized every update)",
+      "Titterton & Weston, Strapdown Inertial Navigation Technology, 2nd ed., 2004",
+      4,
+      4,
+      kSamples};
+};
+
+struct SeedGravityPrevious
+    : Composed<1, seed_parts::Attitude, velocity::Algorithm<sculling::OnePlusPrevious<>, gravity::AtPrevious>,
+               seed_parts::Position> {
+  static constexpr KernelInfo kInfo{"seed-gravity-previous",
+                                    "seed with gravity/Coriolis and zeta at t(k-1)",
+                                    "NOTES.md section 5, terms at the previous epoch",
+                                    4,
+                                    4,
+                                    kSamples};
+};
+
+struct SeedGravityTwoPass
+    : Composed<1, seed_parts::Attitude, velocity::Algorithm<sculling::OnePlusPrevious<>, gravity::TwoPass>,
+               seed_parts::Position> {
+  static constexpr KernelInfo kInfo{"seed-gravity-twopass",
+                                    "seed with a predict-correct mid-point for gravity/Coriolis",
+                                    "NOTES.md section 5; Savage, JGCD 21(2), 1998",
+                                    4,
+                                    4,
+                                    kSamples};
+};
+
+struct SeedPositionRectangular
+    : Composed<1, seed_parts::Attitude, seed_parts::Velocity, position::Rectangular> {
+  static constexpr KernelInfo kInfo{"seed-position-rectangular",
+                                    "seed with a rectangular (Euler) position update",
+                                    "NOTES.md section 6, rates at t(k-1)",
+                                    4,
+                                    4,
+                                    kSamples};
+};
+
+struct SeedPositionTrapezoidal
+    : Composed<1, seed_parts::Attitude, seed_parts::Velocity, position::Trapezoidal> {
+  static constexpr KernelInfo kInfo{"seed-position-trapezoidal",
+                                    "seed with a trapezoidal (Heun) position update",
+                                    "NOTES.md section 6, mean of the end-point rates",
+                                    4,
+                                    4,
+                                    kSamples};
+};
+
+struct SeedPositionQne : Composed<1, seed_parts::Attitude, seed_parts::Velocity, position::NeQuaternion> {
+  static constexpr KernelInfo kInfo{"seed-position-qne",
+                                    "seed with the pole-safe position quaternion q_ne",
+                                    "Savage, JGCD 21(2), 1998 (wander-azimuth position update)",
+                                    4,
+                                    4,
+                                    kSamples};
+};
+
+}  // namespace strapbench

@@ -1,0 +1,33 @@
+// Trapezoidal position update: the mean of the rates (not of the velocities, as the mid-point form) at both
+// ends, the end's latitude from an Euler predictor (Heun):
+//   h_k = h − ½(v_D + v_D,k) Δt
+//   φ_k = φ + ½[v_N/(R_M(φ) + h) + v_N,k/(R_M(φ*) + h_k)] Δt,  φ* = φ + v_N Δt/(R_M(φ) + h)
+//   λ_k = λ + ½[v_E/((R_N(φ) + h) cos φ) + v_E,k/((R_N(φ_k) + h_k) cos φ_k)] Δt.
+// Second order in Δt; one sincos and two square roots more than rectangular. At a pole 1/cos φ is infinite.
+#pragma once
+
+#include "strapbench/position/midpoint.hpp"
+
+namespace strapbench::position {
+
+struct Trapezoidal {
+  template <class T>
+  static Geodetic<T> update(NavState<T>& s, const Vec3<T>& v_new, const T& dt, const LocalEarth<T>& e_prev,
+                            const LocalEarth<T>& /*e_mid*/) {
+    using std::sin;
+    const Vec3<T>& v = s.v_n;
+    const T h = s.h - T(0.5) * (v.z + v_new.z) * dt;
+    const T rate_lat0 = v.x / (e_prev.radii.R_M + s.h);
+    const T lat_pred = s.lat + rate_lat0 * dt;
+    const T R_M1 = wgs84::radii_from_sin(T(sin(lat_pred))).R_M;
+    const T lat = s.lat + T(0.5) * (rate_lat0 + v_new.x / (R_M1 + h)) * dt;
+    const auto [sl, cl] = sincos(lat);
+    const T R_N1 = wgs84::radii_from_sin(sl).R_N;
+    const T lon =
+        s.lon +
+        T(0.5) * (v.y / ((e_prev.radii.R_N + s.h) * e_prev.cos_lat) + v_new.y / ((R_N1 + h) * cl)) * dt;
+    return {lat, lon, h};
+  }
+};
+
+}  // namespace strapbench::position
