@@ -1,1 +1,4 @@
-# bench/: filled by its issue.
+# strapbench_bench: Google Benchmark over the whole catalogue, with its baselines (README.md here).
+add_executable(strapbench_bench bench_main.cpp limits.cpp)
+target_link_libraries(strapbench_bench PRIVATE strapbench::kernels strapbench_eigen_baseline benchmark::benchmark
+                                               OpenMP::OpenMP_CXX strapbench_options)

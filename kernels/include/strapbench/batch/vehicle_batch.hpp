@@ -142,10 +142,7 @@ class VehicleBatch {
     bad.store_aligned(base + std::size_t(fields_) * stride_);
   }
 
- private:
-  double* poison() { return states_.data() + std::size_t(fields_) * stride_; }
-  const double* poison() const { return states_.data() + std::size_t(fields_) * stride_; }
-
+  /// Threads a step or run of this batch uses: the option, capped so that each has min_packs_per_thread.
   int thread_count() const {
 #ifdef _OPENMP
     const int want = opt_.threads > 0 ? opt_.threads : omp_get_max_threads();
@@ -154,6 +151,14 @@ class VehicleBatch {
 #endif
     const long by_size = long(packs()) / std::max(1, opt_.min_packs_per_thread);
     return int(std::max(1L, std::min(long(want), by_size)));
+  }
+
+ private:
+  double* poison() {
+    return states_.data() + std::size_t(fields_) * stride_;
+  }
+  const double* poison() const {
+    return states_.data() + std::size_t(fields_) * stride_;
   }
 
   void advance(const IncrementBlock& in, std::size_t first_epoch, std::size_t epochs) {

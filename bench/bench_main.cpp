@@ -1,0 +1,360 @@
+// strapbench_bench: every catalogue kernel, scalar (T = double) and batched (T = Batch, both orders,
+// 1 and 2 threads, N from 1 to 10^6), beside three baselines measured in the same run: the plain Eigen
+// per-vehicle seed, this CPU's FMA peak and its STREAM-triad bandwidth. Kernels are enumerated from the
+// Catalogue at registration, so a kernel added there is benchmarked with no edit here.
+//
+// Default run: a short preset (a minute or two on 2 cores). `--full` runs the whole sweep;
+// any --benchmark_filter replaces the preset. Counters, per benchmark:
+//   vsteps/s, ns/vstep      vehicle-steps (navigation updates of one vehicle, kSamples samples each)
+//   flops/vstep             exact, from the kernel instantiated with a counting scalar (counting.hpp)
+//   GFLOP/s, frac_fma_peak  arithmetic throughput and its fraction of the measured FMA peak (same threads)
+//   B/vstep, frac_triad_bw  modelled memory traffic per vehicle-step and its fraction of the triad bandwidth
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "counting.hpp"
+#include "eigen_seed.hpp"
+#include "limits.hpp"
+#include "strapbench/batch/vehicle_batch.hpp"
+#include "strapbench/convert/attitude.hpp"
+#include "strapbench/kernels/catalogue.hpp"
+
+namespace strapbench::bench {
+namespace {
+
+using batch::IncrementBlock;
+using batch::Order;
+using batch::VehicleBatch;
+using benchmark::Counter;
+
+/// Epochs per benchmark iteration: vehicle-major runs hold their state in registers over this many updates.
+constexpr std::size_t kEpochs = 16;
+constexpr double kDeg = M_PI / 180.0;
+
+// --- Workload: every vehicle its own start and motion (rates 0 to a few rad/s, as in kernels/tests). ---
+NavState<double> vehicle_initial(std::size_t i) {
+  const double u = double(i % 97) / 97.0;
+  return NavState<double>::initial(quat_from_euler(Euler<double>{0.3 * u, -0.2 * u, 6.0 * u - 3.0}),
+                                   Vec3<double>{40.0 * u, -10.0 + 3.0 * u, 0.5 * u},
+                                   (-75.0 + 150.0 * u) * kDeg, (i % 13) * 0.4, 50.0 + 900.0 * u);
+}
+Increment<double> vehicle_increment(std::size_t i, std::size_t k) {
+  const double dt = 0.01, t = double(k) * dt, w = 0.1 + double(i % 7) * 0.5;
+  if (i % 2 == 0)
+    return {Vec3<double>{2.0 * std::cos(w * t), 1.5 * std::sin(w * t), 0.8} * dt,
+            Vec3<double>{1.0 * std::sin(t), 0.5, -9.6} * dt, dt};
+  return {Vec3<double>{0.05, 0.3 * std::sin(w * t), 0.3 * std::cos(w * t)} * dt,
+          Vec3<double>{2.0 * std::cos(w * t), 0.3 * std::sin(w * t), -9.81} * dt, dt};
+}
+
+// The last block built, kept for the next benchmark of the same shape (building 10^6 × 16 samples takes
+// about a second; the sweep meets each shape several times in a row).
+const IncrementBlock& block_for(std::size_t n, int samples) {
+  static std::unique_ptr<IncrementBlock> cache;
+  if (!cache || cache->vehicles() != n || cache->samples_per_epoch() != samples) {
+    cache.reset();
+    cache = std::make_unique<IncrementBlock>(n, kEpochs, samples);
+    IncrementBlock& in = *cache;
+#pragma omp parallel for schedule(static, 64)
+    for (std::size_t v = 0; v < n; ++v)
+      for (std::size_t k = 0; k < in.samples(); ++k)
+        in.set(v, k, vehicle_increment(v, k));
+  }
+  return *cache;
+}
+// The same samples, array of structures per vehicle, for the scalar and Eigen loops.
+const std::vector<Increment<double>>& aos_for(std::size_t n, int samples) {
+  static std::vector<Increment<double>> cache;
+  static std::size_t cached_n = 0;
+  static int cached_s = 0;
+  const std::size_t per = kEpochs * std::size_t(samples);
+  if (cached_n != n || cached_s != samples) {
+    cache.assign(n * per, {});
+#pragma omp parallel for schedule(static, 64)
+    for (std::size_t v = 0; v < n; ++v)
+      for (std::size_t k = 0; k < per; ++k)
+        cache[v * per + k] = vehicle_increment(v, k);
+    cached_n = n, cached_s = samples;
+  }
+  return cache;
+}
+std::vector<NavState<double>> initial_states(std::size_t n) {
+  std::vector<NavState<double>> s(n);
+  for (std::size_t i = 0; i < n; ++i)
+    s[i] = vehicle_initial(i);
+  return s;
+}
+
+// --- Costs per vehicle-step ---
+template <class K>
+OpCounts count_ops() {
+  NavState<Counted> s;
+  const NavState<double> d = vehicle_initial(5);
+  {
+    NavState<double> src = d;
+    std::vector<double> vals;
+    src.for_each_field([&](double& v) { vals.push_back(v); });
+    std::size_t j = 0;
+    s.for_each_field([&](Counted& v) { v = Counted(vals[j++]); });
+  }
+  std::array<Increment<Counted>, K::kSamples> in;
+  for (int k = 0; k < K::kSamples; ++k) {
+    Increment<double> m = vehicle_increment(0, std::size_t(k));
+    std::vector<double> vals;
+    m.for_each_field([&](double& v) { vals.push_back(v); });
+    std::size_t j = 0;
+    in[k].for_each_field([&](Counted& v) { v = Counted(vals[j++]); });
+  }
+  g_ops = {};
+  K::template step<Counted>(s, std::span<const Increment<Counted>, K::kSamples>(in));
+  return g_ops;
+}
+
+Limits g_limits;
+
+/// Modelled DRAM/cache traffic per vehicle-step [bytes]: what the engine must move, with no reuse.
+double bytes_per_vstep(Order order, int samples) {
+  const double inc = 8.0 * samples * batch::field_count<Increment<double>>();
+  const double state = 2.0 * 8.0 * (batch::field_count<NavState<double>>() + 1);  // read + write, + status
+  return order == Order::epoch_major ? inc + state : inc + state / double(kEpochs);
+}
+
+void set_counters(benchmark::State& st, double vsteps_per_iter, const OpCounts& ops, double bytes,
+                  int threads) {
+  const double rate = Counter::kIsIterationInvariantRate;
+  st.counters["vsteps/s"] = Counter(vsteps_per_iter, Counter::kIsIterationInvariantRate);
+  st.counters["ns/vstep"] =
+      Counter(vsteps_per_iter * 1e-9, Counter::kIsIterationInvariantRate | Counter::kInvert);
+  st.counters["flops/vstep"] = double(ops.flops());
+  st.counters["GFLOP/s"] =
+      Counter(vsteps_per_iter * double(ops.flops()) * 1e-9, Counter::kIsIterationInvariantRate);
+  st.counters["frac_fma_peak"] =
+      Counter(vsteps_per_iter * double(ops.flops()) / g_limits.fma_flops_per_s[threads],
+              Counter::kIsIterationInvariantRate);
+  st.counters["B/vstep"] = bytes;
+  st.counters["frac_triad_bw"] = Counter(vsteps_per_iter * bytes / g_limits.triad_bytes_per_s[threads],
+                                         Counter::kIsIterationInvariantRate);
+  st.counters["threads"] = threads;
+  (void)rate;
+}
+
+// --- The benchmarks ---
+template <class K>
+void bm_scalar(benchmark::State& st, std::size_t n, OpCounts ops) {
+  constexpr int S = K::kSamples;
+  std::vector<NavState<double>> s = initial_states(n);
+  const std::vector<Increment<double>>& in = aos_for(n, S);
+  const std::size_t per = kEpochs * S;
+  for (auto _ : st) {
+    for (std::size_t v = 0; v < n; ++v)
+      for (std::size_t e = 0; e < kEpochs; ++e)
+        K::template step<double>(s[v], std::span<const Increment<double>, S>(in.data() + v * per + e * S, S));
+    benchmark::DoNotOptimize(s.data());
+    benchmark::ClobberMemory();
+  }
+  set_counters(st, double(n * kEpochs), ops, bytes_per_vstep(Order::vehicle_major, S), 1);
+}
+
+template <class K>
+void bm_batch(benchmark::State& st, std::size_t n, Order order, int threads, OpCounts ops) {
+  VehicleBatch<K> b(initial_states(n), {.threads = threads});
+  const IncrementBlock& in = block_for(n, K::kSamples);
+  for (auto _ : st) {
+    if (order == Order::vehicle_major) {
+      b.run(in, Order::vehicle_major);
+    } else {
+      for (std::size_t e = 0; e < kEpochs; ++e)
+        b.step(in, e);
+    }
+    benchmark::ClobberMemory();
+  }
+  if (b.nonfinite_count() != 0)
+    st.SkipWithError("non-finite vehicles in the benchmark workload");
+  set_counters(st, double(n * kEpochs), ops, bytes_per_vstep(order, K::kSamples), b.thread_count());
+}
+
+/// The epoch-major loop with a dynamic schedule (chunk of `chunk` packs), to compare against the engine's
+/// static one: same arithmetic, different work sharing.
+template <class K>
+void bm_batch_dynamic(benchmark::State& st, std::size_t n, int threads, int chunk, OpCounts ops) {
+  VehicleBatch<K> b(initial_states(n), {.threads = threads});
+  const IncrementBlock& in = block_for(n, K::kSamples);
+  const long np = long(b.packs());
+  for (auto _ : st) {
+    for (std::size_t e = 0; e < kEpochs; ++e) {
+#pragma omp parallel for schedule(dynamic, chunk) num_threads(threads)
+      for (long p = 0; p < np; ++p)
+        b.advance_pack(std::size_t(p), in, e, 1);
+    }
+    benchmark::ClobberMemory();
+  }
+  set_counters(st, double(n * kEpochs), ops, bytes_per_vstep(Order::epoch_major, K::kSamples), threads);
+}
+
+void bm_eigen_seed(benchmark::State& st, std::size_t n, OpCounts ops) {
+  std::vector<baseline::EigenSeedState> s(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const NavState<double> d = vehicle_initial(i);
+    s[i] = baseline::eigen_seed_initial(Eigen::Quaterniond(d.q_bn.w, d.q_bn.x, d.q_bn.y, d.q_bn.z),
+                                        Eigen::Vector3d(d.v_n.x, d.v_n.y, d.v_n.z), d.lat, d.lon, d.h);
+  }
+  const std::vector<Increment<double>>& in = aos_for(n, 1);
+  for (auto _ : st) {
+    for (std::size_t v = 0; v < n; ++v)
+      for (std::size_t e = 0; e < kEpochs; ++e) {
+        const Increment<double>& m = in[v * kEpochs + e];
+        baseline::eigen_seed_step(s[v], Eigen::Vector3d(m.dtheta.x, m.dtheta.y, m.dtheta.z),
+                                  Eigen::Vector3d(m.dvel.x, m.dvel.y, m.dvel.z), m.dt);
+      }
+    benchmark::DoNotOptimize(s.data());
+    benchmark::ClobberMemory();
+  }
+  // Same equations as `seed`: its flop count is the seed's (Eigen's own count differs a little).
+  set_counters(st, double(n * kEpochs), ops, bytes_per_vstep(Order::vehicle_major, 1), 1);
+}
+
+void bm_fma_peak(benchmark::State& st, int threads) {
+  constexpr std::size_t iters = 100'000;
+  volatile double sink = 0.0;
+  for (auto _ : st) {
+#pragma omp parallel num_threads(threads)
+    {
+      const double r = fma_loop(iters);
+#pragma omp critical
+      sink = sink + r;
+    }
+  }
+  st.counters["GFLOP/s"] = Counter(double(threads) * double(iters) * fma_flops_per_iter() * 1e-9,
+                                   Counter::kIsIterationInvariantRate);
+  st.counters["threads"] = threads;
+}
+
+void bm_triad(benchmark::State& st, int threads) {
+  constexpr std::size_t n = std::size_t(1) << 23;
+  batch::AlignedDoubles a(n), b(n), c(n);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i)
+    a[i] = 0.0, b[i] = 1.0, c[i] = 2.0;
+  for (auto _ : st) {
+    triad(a.data(), b.data(), c.data(), n, threads);
+    benchmark::ClobberMemory();
+  }
+  st.counters["GB/s"] = Counter(24.0 * double(n) * 1e-9, Counter::kIsIterationInvariantRate);
+  st.counters["threads"] = threads;
+}
+
+/// The cost of one fork/join of an empty parallel region: what epoch-major pays per step on top of its work.
+void bm_fork_join(benchmark::State& st, int threads) {
+  for (auto _ : st) {
+#pragma omp parallel num_threads(threads)
+    benchmark::DoNotOptimize(omp_get_thread_num());
+  }
+  st.counters["threads"] = threads;
+}
+
+// --- Registration ---
+std::vector<std::string> g_preset;  // names of the default run
+
+template <class F>
+void add(const std::string& name, bool preset, F&& f) {
+  benchmark::RegisterBenchmark(name.c_str(), std::forward<F>(f))
+      ->UseRealTime()
+      ->Unit(benchmark::kMicrosecond);
+  if (preset)
+    g_preset.push_back(name);
+}
+std::string nname(std::size_t n) {
+  return "N:" + std::to_string(n);
+}
+
+void register_all(std::map<std::string, std::string>& context) {
+  for (int t = 1; t <= 2; ++t) {
+    const std::string ts = "/threads:" + std::to_string(t);
+    add("limit/fma" + ts, true, [t](benchmark::State& st) { bm_fma_peak(st, t); });
+    add("limit/triad" + ts, true, [t](benchmark::State& st) { bm_triad(st, t); });
+    add("omp/fork_join" + ts, true, [t](benchmark::State& st) { bm_fork_join(st, t); });
+  }
+  const std::vector<std::size_t> sizes = {1, 7, 64, 512, 4096, 32768, 262144, 1000000};
+  for_each_kernel([&]<class K>() {
+    const std::string kn(K::kInfo.name);
+    const OpCounts ops = count_ops<K>();
+    context["ops/" + kn] = ops.summary();
+    const bool seed = kn == "seed";
+    for (std::size_t n :
+         {std::size_t(1), std::size_t(64), std::size_t(4096), std::size_t(65536), std::size_t(1000000)})
+      add("scalar/" + kn + "/" + nname(n), n == 4096,
+          [n, ops](benchmark::State& st) { bm_scalar<K>(st, n, ops); });
+    for (Order order : {Order::epoch_major, Order::vehicle_major})
+      for (std::size_t n : sizes)
+        for (int t = 1; t <= 2; ++t) {
+          const std::string name = "batch/" + kn + (order == Order::epoch_major ? "/epoch/" : "/vehicle/") +
+                                   nname(n) + "/threads:" + std::to_string(t);
+          const bool preset = (n == 4096 && t == 1) || (seed && (n == 1 || n == 4096 || n == 1000000));
+          add(name, preset, [n, order, t, ops](benchmark::State& st) { bm_batch<K>(st, n, order, t, ops); });
+        }
+    if (seed) {
+      for (std::size_t n : {std::size_t(4096), std::size_t(1000000)})
+        add("eigen/seed/" + nname(n), n == 4096,
+            [n, ops](benchmark::State& st) { bm_eigen_seed(st, n, ops); });
+      for (std::size_t n : {std::size_t(512), std::size_t(4096)})
+        for (int chunk : {1, 8})
+          add("omp/seed/epoch_dynamic" + std::to_string(chunk) + "/" + nname(n) + "/threads:2", n == 4096,
+              [n, chunk, ops](benchmark::State& st) { bm_batch_dynamic<K>(st, n, 2, chunk, ops); });
+    }
+  });
+}
+
+}  // namespace
+}  // namespace strapbench::bench
+
+int main(int argc, char** argv) {
+  using namespace strapbench::bench;
+  std::vector<char*> args;
+  bool full = false, filtered = false;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--full") == 0) {
+      full = true;
+      continue;
+    }
+    if (std::strncmp(argv[i], "--benchmark_filter", 18) == 0)
+      filtered = true;
+    args.push_back(argv[i]);
+  }
+  g_limits = measure_limits();
+  std::map<std::string, std::string> context;
+  register_all(context);
+  std::string filter;
+  if (!full && !filtered) {
+    filter = "--benchmark_filter=^(";
+    for (std::size_t i = 0; i < g_preset.size(); ++i)
+      filter += (i ? "|" : "") + g_preset[i];
+    filter += ")$";
+    args.push_back(filter.data());
+  }
+  int ac = int(args.size());
+  benchmark::Initialize(&ac, args.data());
+  if (benchmark::ReportUnrecognizedArguments(ac, args.data()))
+    return 1;
+  char buf[64];
+  for (int t = 1; t <= 2; ++t) {
+    std::snprintf(buf, sizeof buf, "%.1f", g_limits.fma_flops_per_s[t] * 1e-9);
+    benchmark::AddCustomContext("fma_peak_GFLOPs_threads" + std::to_string(t), buf);
+    std::snprintf(buf, sizeof buf, "%.1f", g_limits.triad_bytes_per_s[t] * 1e-9);
+    benchmark::AddCustomContext("triad_GBs_threads" + std::to_string(t), buf);
+  }
+  for (const auto& [k, v] : context)
+    benchmark::AddCustomContext(k, v);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

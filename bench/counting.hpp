@@ -1,0 +1,102 @@
+// Counted: a scalar that behaves like double and counts every arithmetic operation done on it, so that a
+// kernel's exact operation count per vehicle-step comes from instantiating the very template the scalar
+// and batch paths run (no hand count to go stale when kernels change).
+//
+// The kernels are branch-free (both sides of every select are computed), so the count does not depend on
+// the data: one step on any valid state gives the count of every step. Negation, copies and selects move
+// data but compute nothing, so they are not flops (selects are counted apart).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
+
+namespace strapbench::bench {
+
+struct OpCounts {
+  std::int64_t add = 0, mul = 0, div = 0, sqrt = 0, fma = 0;  ///< add counts subtractions too
+  std::int64_t sin = 0, cos = 0, sincos = 0, atan2 = 0, other_math = 0;
+  std::int64_t cmp = 0, select = 0;
+
+  /// Flops in the usual sense: + − × ÷ √ one each, a fused multiply-add two. Transcendentals apart.
+  std::int64_t flops() const { return add + mul + div + sqrt + 2 * fma; }
+  std::int64_t transcendentals() const { return sin + cos + sincos + atan2 + other_math; }
+  std::string summary() const {
+    return std::to_string(flops()) + " flops (" + std::to_string(add) + " add, " + std::to_string(mul) +
+           " mul, " + std::to_string(div) + " div, " + std::to_string(sqrt) + " sqrt, " +
+           std::to_string(fma) + " fma) + " + std::to_string(sincos) + " sincos, " + std::to_string(sin) +
+           " sin, " + std::to_string(cos) + " cos, " + std::to_string(atan2) + " atan2, " +
+           std::to_string(other_math) + " other; " + std::to_string(select) + " select, " +
+           std::to_string(cmp) + " cmp";
+  }
+  bool operator==(const OpCounts&) const = default;
+};
+
+/// Where Counted records; reset it, run one step, read it.
+inline thread_local OpCounts g_ops;
+
+class Counted {
+ public:
+  double v = 0.0;
+
+  Counted() = default;
+  // Implicit, as double's own literals are: kernels write T(0.5) and mix constants into expressions.
+  Counted(double x) : v(x) {}  // NOLINT(google-explicit-constructor)
+
+  Counted& operator+=(Counted o) { return *this = *this + o; }
+  Counted& operator-=(Counted o) { return *this = *this - o; }
+  Counted& operator*=(Counted o) { return *this = *this * o; }
+  Counted& operator/=(Counted o) { return *this = *this / o; }
+
+  friend Counted operator+(Counted a, Counted b) { return ++g_ops.add, Counted(a.v + b.v); }
+  friend Counted operator-(Counted a, Counted b) { return ++g_ops.add, Counted(a.v - b.v); }
+  friend Counted operator*(Counted a, Counted b) { return ++g_ops.mul, Counted(a.v * b.v); }
+  friend Counted operator/(Counted a, Counted b) { return ++g_ops.div, Counted(a.v / b.v); }
+  friend Counted operator-(Counted a) { return Counted(-a.v); }
+  friend Counted operator+(Counted a) { return a; }
+
+  friend bool operator<(Counted a, Counted b) { return ++g_ops.cmp, a.v < b.v; }
+  friend bool operator>(Counted a, Counted b) { return ++g_ops.cmp, a.v > b.v; }
+  friend bool operator<=(Counted a, Counted b) { return ++g_ops.cmp, a.v <= b.v; }
+  friend bool operator>=(Counted a, Counted b) { return ++g_ops.cmp, a.v >= b.v; }
+  friend bool operator==(Counted a, Counted b) { return ++g_ops.cmp, a.v == b.v; }
+  friend bool operator!=(Counted a, Counted b) { return ++g_ops.cmp, a.v != b.v; }
+
+  // The functions kernels call unqualified (found here by ADL), as lane.hpp provides them for double/Batch.
+  friend Counted sqrt(Counted a) { return ++g_ops.sqrt, Counted(std::sqrt(a.v)); }
+  friend Counted fma(Counted a, Counted b, Counted c) {
+    return ++g_ops.fma, Counted(std::fma(a.v, b.v, c.v));
+  }
+  friend Counted sin(Counted a) { return ++g_ops.sin, Counted(std::sin(a.v)); }
+  friend Counted cos(Counted a) { return ++g_ops.cos, Counted(std::cos(a.v)); }
+  friend std::pair<Counted, Counted> sincos(Counted a) {
+    ++g_ops.sincos;
+    return {Counted(std::sin(a.v)), Counted(std::cos(a.v))};
+  }
+  friend Counted atan2(Counted y, Counted x) { return ++g_ops.atan2, Counted(std::atan2(y.v, x.v)); }
+  friend Counted tan(Counted a) { return ++g_ops.other_math, Counted(std::tan(a.v)); }
+  friend Counted atan(Counted a) { return ++g_ops.other_math, Counted(std::atan(a.v)); }
+  friend Counted asin(Counted a) { return ++g_ops.other_math, Counted(std::asin(a.v)); }
+  friend Counted acos(Counted a) { return ++g_ops.other_math, Counted(std::acos(a.v)); }
+  friend Counted exp(Counted a) { return ++g_ops.other_math, Counted(std::exp(a.v)); }
+  friend Counted log(Counted a) { return ++g_ops.other_math, Counted(std::log(a.v)); }
+  friend Counted pow(Counted a, Counted b) { return ++g_ops.other_math, Counted(std::pow(a.v, b.v)); }
+  friend Counted cbrt(Counted a) { return ++g_ops.other_math, Counted(std::cbrt(a.v)); }
+  friend Counted hypot(Counted a, Counted b) { return ++g_ops.other_math, Counted(std::hypot(a.v, b.v)); }
+  // Sign and magnitude operations are one vector instruction each: counted as adds.
+  friend Counted abs(Counted a) { return ++g_ops.add, Counted(std::abs(a.v)); }
+  friend Counted fabs(Counted a) { return ++g_ops.add, Counted(std::fabs(a.v)); }
+  friend Counted min(Counted a, Counted b) { return ++g_ops.add, Counted(std::fmin(a.v, b.v)); }
+  friend Counted max(Counted a, Counted b) { return ++g_ops.add, Counted(std::fmax(a.v, b.v)); }
+  friend Counted floor(Counted a) { return ++g_ops.add, Counted(std::floor(a.v)); }
+  friend Counted round(Counted a) { return ++g_ops.add, Counted(std::round(a.v)); }
+  friend Counted nearbyint(Counted a) { return ++g_ops.add, Counted(std::nearbyint(a.v)); }
+  friend Counted copysign(Counted a, Counted b) { return ++g_ops.add, Counted(std::copysign(a.v, b.v)); }
+
+  friend Counted select(bool m, Counted a, Counted b) { return ++g_ops.select, m ? a : b; }
+  friend bool lane_isfinite(Counted a) { return std::isfinite(a.v); }
+  friend double lane_get(Counted a, std::size_t) { return a.v; }
+};
+
+}  // namespace strapbench::bench
