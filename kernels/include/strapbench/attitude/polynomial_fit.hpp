@@ -61,15 +61,23 @@ constexpr FitMatrix<N> make_fit_inverse() {
 template <int N>
 inline constexpr FitMatrix<N> kFitInverse = make_fit_inverse<N>();
 
-/// Coefficients c_j (j < N) of the fitted rate from the N increments, each given by `get(i)`.
+/// Coefficients c_j (j < N) of the fitted rate from the N increments, each given by `get(i)`. The fit is
+/// applied to the deviations from the mean increment (a constant rate is Σ_i A⁻¹_0i = N, Σ_i A⁻¹_ji = 0 for
+/// j > 0), so that a constant rate gives c_j = 0 exactly and the large, alternating entries of A⁻¹ (≈ 10³
+/// at N = 6) only ever multiply the small non-constant part.
 template <int N, class T, class Get>
 inline std::array<Vec3<T>, N> fit(Get&& get) {
+  std::array<Vec3<T>, N> d;
+  Vec3<T> sum = get(0);
+  for (int i = 1; i < N; ++i) sum += get(i);
+  const Vec3<T> mean = T(1.0 / N) * sum;
+  for (int i = 0; i < N; ++i) d[i] = get(i) - mean;
   std::array<Vec3<T>, N> c;
   for (int j = 0; j < N; ++j) {
-    c[j] = T(kFitInverse<N>.inv[j][0]) * get(0);
-    for (int i = 1; i < N; ++i)
-      c[j] += T(kFitInverse<N>.inv[j][i]) * get(i);
+    c[j] = T(kFitInverse<N>.inv[j][0]) * d[0];
+    for (int i = 1; i < N; ++i) c[j] += T(kFitInverse<N>.inv[j][i]) * d[i];
   }
+  c[0] += sum;
   return c;
 }
 

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "strapbench/lane/quat.hpp"
 
@@ -26,6 +27,17 @@ struct NePosition {
   T lat, lon;        ///< [rad]; lon in (−π, π]
   T cos_wa, sin_wa;  ///< the wander angle α of the frame q_ne describes, as cos α, sin α
 };
+
+/// (cos α, sin α) of q_ne alone: the cheap part of geodetic_from_quat_ne below (no atan2).
+template <class T>
+inline std::pair<T, T> wander_angle_from_quat_ne(const Quat<T>& q) {
+  using std::sqrt;
+  const T p = sqrt((q.w * q.w + q.z * q.z) * (q.x * q.x + q.y * q.y));
+  const auto at_pole = p < T(1e-200);
+  const T inv = T(1.0) / select(at_pole, T(1.0), p);
+  return {select(at_pole, T(1.0), (q.z * q.x - q.w * q.y) * inv),
+          select(at_pole, T(0.0), -(q.z * q.y + q.w * q.x) * inv)};
+}
 
 /// Latitude, longitude and wander angle of q_ne. With n1 = w² + z² = cβ², n2 = x² + y² = sβ²:
 ///   sin φ = n2 − n1, cos φ = 2√(n1 n2);  λ = A + D, α = A − D with (cos A, sin A) ∝ (w, z), (cos D, sin D) ∝
