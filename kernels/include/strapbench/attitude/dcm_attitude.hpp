@@ -22,6 +22,7 @@ template <class Coning, class E = dcm::Rodrigues, int Period = 1, Epoch Z = Epoc
 struct Dcm {
   static_assert(Period >= 0);
   static constexpr Epoch kZeta = Z;
+  static constexpr int kConingOrder = Coning::kOrder;
   static constexpr int kPeriod = Period;
 
   template <class T>

@@ -69,13 +69,16 @@ template <int N, class T, class Get>
 inline std::array<Vec3<T>, N> fit(Get&& get) {
   std::array<Vec3<T>, N> d;
   Vec3<T> sum = get(0);
-  for (int i = 1; i < N; ++i) sum += get(i);
+  for (int i = 1; i < N; ++i)
+    sum += get(i);
   const Vec3<T> mean = T(1.0 / N) * sum;
-  for (int i = 0; i < N; ++i) d[i] = get(i) - mean;
+  for (int i = 0; i < N; ++i)
+    d[i] = get(i) - mean;
   std::array<Vec3<T>, N> c;
   for (int j = 0; j < N; ++j) {
     c[j] = T(kFitInverse<N>.inv[j][0]) * d[0];
-    for (int i = 1; i < N; ++i) c[j] += T(kFitInverse<N>.inv[j][i]) * d[i];
+    for (int i = 1; i < N; ++i)
+      c[j] += T(kFitInverse<N>.inv[j][i]) * d[i];
   }
   c[0] += sum;
   return c;

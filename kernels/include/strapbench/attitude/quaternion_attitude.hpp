@@ -16,6 +16,7 @@ namespace strapbench::attitude {
 template <class Coning, class Q = rotvec::Exact, Epoch Z = Epoch::previous>
 struct Quaternion {
   static constexpr Epoch kZeta = Z;
+  static constexpr int kConingOrder = Coning::kOrder;
 
   /// C_bn(k−1) v_b.
   template <class T>

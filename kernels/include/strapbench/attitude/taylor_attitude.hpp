@@ -52,6 +52,7 @@ inline Quat<T> taylor_body_quat(const std::array<Vec3<T>, N>& c) {
 template <int N, int M = 12, Epoch Z = Epoch::midpoint>
 struct PolynomialTaylor {
   static constexpr Epoch kZeta = Z;
+  static constexpr int kConingOrder = 2 * N;  ///< measured in kernels/tests/high_order_test.cpp
 
   template <class T>
   static Vec3<T> to_nav(const NavState<T>& s, const Vec3<T>& v_b) {

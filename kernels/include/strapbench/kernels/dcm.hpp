@@ -24,25 +24,25 @@ struct Dcm4Exact : Dcm4<dcm::Rodrigues, 1> {
 };
 struct Dcm4Exp3 : Dcm4<dcm::Order3, 1> {
   static constexpr KernelInfo kInfo{
-      "dcm4-exp3", "4-sample DCM, 3rd-order exponential, orthonormalized every update", kDcmSource, 4, 8,
+      "dcm4-exp3", "4-sample DCM, 3rd-order exponential, orthonormalized every update", kDcmSource, 8, 8,
       kSamples};
 };
 struct Dcm4Exp3Ortho16 : Dcm4<dcm::Order3, 16> {
   static constexpr KernelInfo kInfo{"dcm4-exp3-ortho16",
                                     "4-sample DCM, 3rd-order exponential, orthonormalized every 16 updates",
                                     kDcmSource,
-                                    4,
+                                    8,
                                     8,
                                     kSamples};
 };
 struct Dcm4Exp2 : Dcm4<dcm::Order2, 1> {
   static constexpr KernelInfo kInfo{
-      "dcm4-exp2", "4-sample DCM, 2nd-order exponential, orthonormalized every update", kDcmSource, 2, 8,
+      "dcm4-exp2", "4-sample DCM, 2nd-order exponential, orthonormalized every update", kDcmSource, 8, 8,
       kSamples};
 };
 struct Dcm4Exp1 : Dcm4<dcm::Order1, 1> {
   static constexpr KernelInfo kInfo{
-      "dcm4-exp1", "4-sample DCM, 1st-order exponential, orthonormalized every update", kDcmSource, 2, 8,
+      "dcm4-exp1", "4-sample DCM, 1st-order exponential, orthonormalized every update", kDcmSource, 8, 8,
       kSamples};
 };
 

@@ -41,7 +41,7 @@ struct Quat2Series2 : QuatMultiSample<2, rotvec::Series2> {
   static constexpr KernelInfo kInfo{"quat2-series2",
                                     "quat2 with the 2nd-order quaternion series (embedded style)",
                                     kMultiSampleSource,
-                                    2,
+                                    4,
                                     4,
                                     kSamples};
 };
@@ -49,7 +49,7 @@ struct Quat4Series4 : QuatMultiSample<4, rotvec::Series4> {
   static constexpr KernelInfo kInfo{"quat4-series4",
                                     "quat4 with the 4th-order quaternion series (embedded style)",
                                     kMultiSampleSource,
-                                    4,
+                                    8,
                                     8,
                                     kSamples};
 };

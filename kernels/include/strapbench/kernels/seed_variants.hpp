@@ -75,7 +75,7 @@ struct SeedQuatSeries2 : Composed<1, attitude::Quaternion<coning::OnePlusPreviou
   static constexpr KernelInfo kInfo{"seed-quat-series2",
                                     "seed with a 2nd-order series for q(phi)",
                                     "NOTES.md section 4; truncated quaternion series",
-                                    2,
+                                    4,
                                     4,
                                     kSamples};
 };

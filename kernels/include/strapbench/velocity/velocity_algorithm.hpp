@@ -13,6 +13,7 @@ namespace strapbench::velocity {
 template <class Sculling, class Gravity>
 struct Algorithm {
   using sculling_type = Sculling;
+  static constexpr int kScullingOrder = Sculling::kOrder;
 
   /// to_nav(v_b) = C_bn(k−1) v_b, supplied by the attitude algorithm (quaternion or DCM).
   template <class T, std::size_t N, class ToNav>
