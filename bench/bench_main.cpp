@@ -9,6 +9,9 @@
 //   flops/vstep             exact, from the kernel instantiated with a counting scalar (counting.hpp)
 //   GFLOP/s, frac_fma_peak  arithmetic throughput and its fraction of the measured FMA peak (same threads)
 //   B/vstep, frac_triad_bw  modelled memory traffic per vehicle-step and its fraction of the triad bandwidth
+// counting.hpp first: it declares strapbench::select for Counted before any kernel's qualified use of it.
+#include "counting.hpp"
+
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -22,7 +25,6 @@
 #include <tuple>
 #include <vector>
 
-#include "counting.hpp"
 #include "eigen_seed.hpp"
 #include "limits.hpp"
 #include "strapbench/batch/vehicle_batch.hpp"
@@ -149,6 +151,15 @@ void set_counters(benchmark::State& st, double vsteps_per_iter, const OpCounts& 
 }
 
 // --- The benchmarks ---
+/// One scalar vehicle through kEpochs updates, flattened like the batch engine's pack loop so that both
+/// instantiations of the kernel are compiled alike (only libm's sin/cos stay calls).
+template <class K>
+[[gnu::flatten]] void scalar_vehicle(NavState<double>& s, const Increment<double>* in) {
+  constexpr int S = K::kSamples;
+  for (std::size_t e = 0; e < kEpochs; ++e)
+    K::template step<double>(s, std::span<const Increment<double>, S>(in + e * S, S));
+}
+
 template <class K>
 void bm_scalar(benchmark::State& st, std::size_t n, OpCounts ops) {
   constexpr int S = K::kSamples;
@@ -157,8 +168,7 @@ void bm_scalar(benchmark::State& st, std::size_t n, OpCounts ops) {
   const std::size_t per = kEpochs * S;
   for (auto _ : st) {
     for (std::size_t v = 0; v < n; ++v)
-      for (std::size_t e = 0; e < kEpochs; ++e)
-        K::template step<double>(s[v], std::span<const Increment<double>, S>(in.data() + v * per + e * S, S));
+      scalar_vehicle<K>(s[v], in.data() + v * per);
     benchmark::DoNotOptimize(s.data());
     benchmark::ClobberMemory();
   }
@@ -194,7 +204,7 @@ void bm_batch_dynamic(benchmark::State& st, std::size_t n, int threads, int chun
     for (std::size_t e = 0; e < kEpochs; ++e) {
 #pragma omp parallel for schedule(dynamic, chunk) num_threads(threads)
       for (long p = 0; p < np; ++p)
-        b.advance_pack(std::size_t(p), in, e, 1);
+        b.advance_packs(std::size_t(p), std::size_t(p) + 1, in, e, 1);
     }
     benchmark::ClobberMemory();
   }
@@ -338,7 +348,7 @@ int main(int argc, char** argv) {
     filter = "--benchmark_filter=^(";
     for (std::size_t i = 0; i < g_preset.size(); ++i)
       filter += (i ? "|" : "") + g_preset[i];
-    filter += ")$";
+    filter += ")(/real_time)?$";
     args.push_back(filter.data());
   }
   int ac = int(args.size());

@@ -4,6 +4,9 @@ target_link_libraries(strapbench_cli_args PUBLIC strapbench::io PRIVATE strapben
 
 add_executable(strapbench main.cpp cmd_demo.cpp cmd_kernels.cpp cmd_mechanize.cpp)
 target_link_libraries(strapbench PRIVATE strapbench_cli_args strapbench::io strapbench::kernels strapbench_options)
+# propagate: the batch engine, threaded with OpenMP.
+target_sources(strapbench PRIVATE cmd_propagate.cpp)
+target_link_libraries(strapbench PRIVATE OpenMP::OpenMP_CXX)
 install(TARGETS strapbench)
 
 if(STRAPBENCH_BUILD_TESTS)

@@ -22,6 +22,7 @@ constexpr Command kCommands[] = {
     {"mechanize", "run a kernel over an IMU increment file from an initial state",
      strapbench::cli::cmd_mechanize},
     {"kernels", "print the kernel catalogue", strapbench::cli::cmd_kernels},
+    {"propagate", "many vehicles at once on the batch engine (SIMD packs, threads)", strapbench::cli::cmd_propagate},
 };
 
 int usage(std::FILE* to) {

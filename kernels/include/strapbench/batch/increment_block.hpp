@@ -11,6 +11,7 @@
 // step reads S·F whole cache lines per pack.
 #pragma once
 
+#include <algorithm>
 #include <cassert>
 #include <cstddef>
 
@@ -55,8 +56,16 @@ class IncrementBlock {
   }
   /// Sample k of every vehicle (one IMU stream shared by the whole batch, e.g. a parameter sweep).
   void set_all(std::size_t k, const Increment<double>& in) {
-    for (std::size_t v = 0; v < vehicles_; ++v)
-      set(v, k, in);
+    Increment<double> m = in;
+    for (std::size_t p = 0; p < packs_for(vehicles_); ++p) {
+      double* dst = at(p, k);
+      const std::size_t lanes = std::min(kPack, vehicles_ - p * kPack);  // padding lanes keep resting
+      m.for_each_field([&](double& v) {
+        for (std::size_t l = 0; l < lanes; ++l)
+          dst[l] = v;
+        dst += kPack;
+      });
+    }
   }
 
   /// The pack's samples from sample k on: sample k + m, field j, lane l at [(m · F + j) · 8 + l].

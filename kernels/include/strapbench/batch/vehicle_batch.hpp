@@ -122,24 +122,31 @@ class VehicleBatch {
     return c;
   }
 
-  /// Advances one pack through `epochs` updates from sample `first` on (what each thread runs per pack).
-  /// Public so that benchmarks can time a single pack; it touches pack `p`'s lanes only.
-  void advance_pack(std::size_t p, const IncrementBlock& in, std::size_t first_epoch, std::size_t epochs) {
-    double* base = states_.data() + p * kPack;
-    NavState<Batch> s;
-    load_pack(s, base, stride_);
-    Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
-    const double* src = in.pack_samples(p, first_epoch * kSamples);
+  /// Advances packs [first, last) through `epochs` updates from epoch `first_epoch` on, one pack at a time
+  /// (each pack's state stays in registers over its epochs). This is what each thread runs on its share.
+  /// Flattened: GCC's inliner otherwise leaves the kernel's helpers (and xsimd's sincos) as calls that pass
+  /// every lane value through the stack (2-3x slower); flattened, the state lives in registers. A range
+  /// rather than one pack per call, because the flattened body starts by materialising its constants
+  /// (a few hundred cycles): paid once per range, not once per pack-step of an epoch-major step.
+  [[gnu::flatten]] void advance_packs(std::size_t first, std::size_t last, const IncrementBlock& in,
+                                      std::size_t first_epoch, std::size_t epochs) {
     const std::size_t pitch = in.sample_pitch();
     std::array<Increment<Batch>, kSamples> m;
-    for (std::size_t e = 0; e < epochs; ++e) {
-      for (int k = 0; k < kSamples; ++k, src += pitch)
-        load_pack(m[k], src, kPack);
-      K::template step<Batch>(s, std::span<const Increment<Batch>, kSamples>(m));
-      bad += nonfinite_probe(s);
+    for (std::size_t p = first; p < last; ++p) {
+      double* base = states_.data() + p * kPack;
+      NavState<Batch> s;
+      load_pack(s, base, stride_);
+      Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
+      const double* src = in.pack_samples(p, first_epoch * kSamples);
+      for (std::size_t e = 0; e < epochs; ++e) {
+        for (int k = 0; k < kSamples; ++k, src += pitch)
+          load_pack(m[k], src, kPack);
+        K::template step<Batch>(s, std::span<const Increment<Batch>, kSamples>(m));
+        bad += nonfinite_probe(s);
+      }
+      store_pack(s, base, stride_);
+      bad.store_aligned(base + std::size_t(fields_) * stride_);
     }
-    store_pack(s, base, stride_);
-    bad.store_aligned(base + std::size_t(fields_) * stride_);
   }
 
   /// Threads a step or run of this batch uses: the option, capped so that each has min_packs_per_thread.
@@ -163,13 +170,24 @@ class VehicleBatch {
 
   void advance(const IncrementBlock& in, std::size_t first_epoch, std::size_t epochs) {
     assert(in.vehicles() == n_ && in.samples_per_epoch() == kSamples && first_epoch + epochs <= in.epochs());
-    const long np = long(packs());
+    const std::size_t np = packs();
     const int threads = thread_count();
-    // Static schedule: equal contiguous ranges of packs, no work-sharing traffic; every pack costs the same
-    // (branch-free kernels), so dynamic scheduling buys nothing but its per-chunk atomics (bench/README.md).
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-    for (long p = 0; p < np; ++p)
-      advance_pack(std::size_t(p), in, first_epoch, epochs);
+    if (threads == 1) {  // no parallel region at all: even a team of one costs a microsecond or two
+      advance_packs(0, np, in, first_epoch, epochs);
+      return;
+    }
+    // A static partition into equal contiguous ranges, one per thread (OpenMP's schedule(static) without
+    // the per-pack call): no work-sharing traffic, and every pack costs the same (branch-free kernels), so
+    // dynamic scheduling buys nothing but its per-chunk atomics (measured: bench/README.md).
+#pragma omp parallel num_threads(threads)
+    {
+#ifdef _OPENMP
+      const std::size_t t = std::size_t(omp_get_thread_num()), nt = std::size_t(omp_get_num_threads());
+#else
+      const std::size_t t = 0, nt = 1;
+#endif
+      advance_packs(np * t / nt, np * (t + 1) / nt, in, first_epoch, epochs);
+    }
   }
 
   std::size_t n_, stride_;

@@ -1,0 +1,221 @@
+// strapbench propagate: many vehicles at once through one catalogue kernel, on the batch engine
+// (structure of arrays, AVX-512 packs, OpenMP threads). Same kernel source as `mechanize`.
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "strapbench/batch/vehicle_batch.hpp"
+#include "strapbench/io/error.hpp"
+#include "strapbench/io/imu_file.hpp"
+#include "strapbench/io/nav_file.hpp"
+#include "strapbench/io/text_table.hpp"
+#include "strapbench/kernels/catalogue.hpp"
+
+namespace strapbench::cli {
+
+namespace {
+constexpr const char* kHelp =
+    R"(usage: strapbench propagate (--init STATE --n N | --init-file FILE) (--imu FILE | --imu-each PATTERN) [options]
+
+  --init STATE       initial state "t,lat,lon,h,vN,vE,vD,roll,pitch,yaw" [s, deg, deg, m, m/s, deg], N copies
+  --n N              number of vehicles with --init (default 1)
+  --init-file FILE   one vehicle per line of a navigation file (the same 10 columns)
+  --imu FILE         one IMU increment file shared by every vehicle
+  --imu-each PATTERN one IMU file per vehicle: PATTERN with {} replaced by the vehicle index 0..N-1
+  --kernel NAME      catalogue kernel (default: seed; `strapbench kernels` lists them)
+  --threads T        OpenMP threads (default: OMP_NUM_THREADS or every core)
+  --order ORDER      vehicle (default): each pack of 8 runs a block of epochs with its state in registers;
+                     epoch: every vehicle advances one epoch at a time (what an on-line filter does)
+  --block E          epochs per block in vehicle order without --out (default 256; memory N*E*56 bytes)
+  --out DIR          write DIR/vehicle_<i>.nav for every vehicle (every --every-th epoch, the initial first)
+  --every K          with --out: output every K-th epoch (default 1); vehicle order runs K epochs per block
+  --max-gap X        reject IMU intervals longer than X times the median interval (default 5)
+  --timing           print the propagation rate (vehicle-steps per second) on standard error
+
+Output without --out: the final state of every vehicle, one line each in vehicle order (navigation file
+columns). Vehicles whose state became NaN or infinite are listed on standard error (exit code 1); the
+others are unaffected by them.
+)";
+
+struct Vehicle {
+  io::NavRecord init;
+  std::vector<double> times;               ///< time tag of each sample
+  std::vector<Increment<double>> samples;  ///< empty when the IMU stream is shared
+};
+
+std::string expand(const std::string& pattern, std::size_t i) {
+  const auto at = pattern.find("{}");
+  if (at == std::string::npos)
+    throw io::InputError("--imu-each: the pattern needs a {} for the vehicle index");
+  return pattern.substr(0, at) + std::to_string(i) + pattern.substr(at + 2);
+}
+
+template <class K>
+int propagate(const std::vector<io::NavRecord>& inits, const std::vector<std::vector<io::ImuRecord>>& imu,
+              const std::vector<std::vector<Increment<double>>>& incs, batch::Order order, int threads,
+              std::size_t block, const std::optional<std::string>& out, std::size_t every, bool timing,
+              const std::string& kernel) {
+  constexpr std::size_t S = K::kSamples;
+  const std::size_t n = inits.size();
+  const bool shared = incs.size() == 1;
+  std::size_t samples = incs[0].size();
+  for (const auto& v : incs)
+    samples = std::min(samples, v.size());
+  const std::size_t epochs = samples / S;
+  if (samples % S != 0 || (!shared && [&] {
+        for (const auto& v : incs)
+          if (v.size() != samples)
+            return true;
+        return false;
+      }()))
+    std::fprintf(stderr, "strapbench propagate: note: %zu sample(s) per vehicle used (%zu epochs of %zu)\n",
+                 epochs * S, epochs, S);
+
+  std::vector<NavState<double>> states;
+  for (const auto& r : inits)
+    states.push_back(io::to_state(r));
+  batch::VehicleBatch<K> b(states, {.threads = threads});
+
+  std::vector<std::vector<io::NavRecord>> tracks(out ? n : 0);
+  for (std::size_t i = 0; out && i < n; ++i)
+    tracks[i].push_back(inits[i]);
+  const std::size_t chunk = out ? every : std::max<std::size_t>(1, block);
+  const auto t0 = std::chrono::steady_clock::now();
+  double busy = 0.0;
+  batch::IncrementBlock in;
+  for (std::size_t e0 = 0; e0 < epochs; e0 += chunk) {
+    const std::size_t ne = std::min(chunk, epochs - e0);
+    if (in.epochs() != ne)
+      in = b.make_increments(ne);  // one block, reused: allocated at most twice
+    for (std::size_t k = 0; k < ne * S; ++k) {
+      if (shared) {
+        in.set_all(k, incs[0][e0 * S + k]);
+      } else {
+        for (std::size_t i = 0; i < n; ++i)
+          in.set(i, k, incs[i][e0 * S + k]);
+      }
+    }
+    const auto s0 = std::chrono::steady_clock::now();
+    b.run(in, order);
+    busy += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+    if (out) {
+      const std::size_t last = (e0 + ne) * S - 1;  // the sample that closes this output epoch
+      for (std::size_t i = 0; i < n; ++i)
+        tracks[i].push_back(io::to_record(imu[shared ? 0 : i][last].t, b.state(i)));
+    }
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (timing)
+    std::fprintf(
+        stderr,
+        "strapbench propagate: %s, %zu vehicles x %zu epochs on %d thread(s), %s order: %.3g vehicle-steps/s "
+        "in the engine (%.3g s), %.3g s with filling the blocks\n",
+        kernel.c_str(), n, epochs, b.thread_count(),
+        order == batch::Order::vehicle_major ? "vehicle" : "epoch", double(n) * double(epochs) / busy, busy,
+        total);
+
+  if (out) {
+    for (std::size_t i = 0; i < n; ++i)
+      io::write_file_atomic(*out + "/vehicle_" + std::to_string(i) + ".nav", io::format_nav(tracks[i]));
+  } else {
+    std::vector<io::NavRecord> finals;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = epochs ? imu[shared ? 0 : i][epochs * S - 1].t : inits[i].t;
+      finals.push_back(io::to_record(t, b.state(i)));
+    }
+    std::fputs(io::format_nav(finals).c_str(), stdout);
+  }
+  const std::vector<bool> bad = b.nonfinite();
+  std::string list;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (bad[i] && count++ < 20)
+      list += (list.empty() ? "" : ", ") + std::to_string(i);
+  if (count) {
+    std::fprintf(stderr, "strapbench propagate: %zu vehicle(s) became non-finite: %s%s\n", count,
+                 list.c_str(), count > 20 ? ", ..." : "");
+    return 1;
+  }
+  return 0;
+}
+}  // namespace
+
+int cmd_propagate(int argc, char** argv, int first) {
+  Args args(argc, argv, first, {"help", "timing"});
+  if (args.flag("help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  const std::string kernel = args.get_or("kernel", "seed");
+  const auto init_text = args.get("init");
+  const auto init_file = args.get("init-file");
+  const auto n_text = args.get("n");
+  const auto imu_shared = args.get("imu");
+  const auto imu_each = args.get("imu-each");
+  const auto out = args.get("out");
+  const std::string order_text = args.get_or("order", "vehicle");
+  const double threads_d = io::parse_finite(args.get_or("threads", "0"), "--threads");
+  const double block_d = io::parse_finite(args.get_or("block", "256"), "--block");
+  const double every_d = io::parse_finite(args.get_or("every", "1"), "--every");
+  const double max_gap = io::parse_finite(args.get_or("max-gap", "5"), "--max-gap");
+  const bool timing = args.flag("timing");
+  args.finish();
+
+  if (init_text.has_value() == init_file.has_value())
+    throw io::InputError("give exactly one of --init, --init-file");
+  if (imu_shared.has_value() == imu_each.has_value())
+    throw io::InputError("give exactly one of --imu, --imu-each");
+  if (n_text && !init_text)
+    throw io::InputError("--n: only with --init (--init-file gives one vehicle per line)");
+  if (!find_kernel_info(kernel))
+    throw io::InputError("--kernel: unknown kernel '" + kernel + "' (see `strapbench kernels`)");
+  if (order_text != "vehicle" && order_text != "epoch")
+    throw io::InputError("--order: 'vehicle' or 'epoch'");
+  auto whole = [](double x, double lo, const char* what) {
+    if (!(x >= lo && x == double(long(x)) && x < 1e12))
+      throw io::InputError(std::string(what) + ": must be a whole number >= " + std::to_string(long(lo)));
+    return std::size_t(x);
+  };
+  const int threads = int(whole(threads_d, 0, "--threads"));
+  const std::size_t block = whole(block_d, 1, "--block"), every = whole(every_d, 1, "--every");
+  if (!(max_gap > 1.0))
+    throw io::InputError("--max-gap: must be greater than 1");
+
+  std::vector<io::NavRecord> inits;
+  if (init_text) {
+    const std::size_t n = whole(io::parse_finite(n_text.value_or("1"), "--n"), 1, "--n");
+    inits.assign(n, io::parse_nav_record(*init_text, "--init"));
+  } else {
+    inits = io::read_nav_file(*init_file);
+    if (inits.empty())
+      throw io::InputError(io::where(*init_file, 0, "no initial state in the file"));
+  }
+  // One shared stream (its first interval starts at the first vehicle's time) or one stream per vehicle.
+  std::vector<std::vector<io::ImuRecord>> imu;
+  std::vector<std::vector<Increment<double>>> incs;
+  if (imu_shared) {
+    for (const auto& r : inits)
+      if (r.t != inits[0].t)
+        throw io::InputError("--imu: a shared IMU file needs every initial state at the same time");
+    imu.push_back(io::read_imu_file(*imu_shared, {inits[0].t, max_gap}));
+    incs.push_back(io::to_increments(imu[0], inits[0].t));
+  } else {
+    for (std::size_t i = 0; i < inits.size(); ++i) {
+      const std::string path = expand(*imu_each, i);
+      imu.push_back(io::read_imu_file(path, {inits[i].t, max_gap}));
+      incs.push_back(io::to_increments(imu.back(), inits[i].t));
+    }
+  }
+  const batch::Order order = order_text == "epoch" ? batch::Order::epoch_major : batch::Order::vehicle_major;
+  int rc = 0;
+  with_kernel(kernel, [&]<class K>() {
+    rc = propagate<K>(inits, imu, incs, order, threads, block, out, every, timing, kernel);
+  });
+  return rc;
+}
+
+}  // namespace strapbench::cli
