@@ -17,12 +17,15 @@ struct FitMatrix {
   double inv[N][N];
 };
 
-/// A_ij = ((i+1)/N)^{j+1} − (i/N)^{j+1}) / (j+1), inverted by Gauss–Jordan with partial pivoting.
+/// A_ij = ((i+1)/N)^{j+1} − (i/N)^{j+1}) / (j+1), inverted by Gauss–Jordan with partial pivoting, in long
+/// double: A's condition number (≈ 10³ at N = 4) would otherwise cost the inverse three digits, which the
+/// fit of a cubic rate shows at 1e-14.
 template <int N>
 constexpr FitMatrix<N> make_fit_inverse() {
-  double a[N][2 * N] = {};
+  using R = long double;
+  R a[N][2 * N] = {};
   for (int i = 0; i < N; ++i) {
-    double lo = double(i) / N, hi = double(i + 1) / N, plo = lo, phi = hi;
+    R lo = R(i) / N, hi = R(i + 1) / N, plo = lo, phi = hi;
     for (int j = 0; j < N; ++j) {
       a[i][j] = (phi - plo) / (j + 1);
       plo *= lo;
@@ -36,17 +39,17 @@ constexpr FitMatrix<N> make_fit_inverse() {
       if ((a[r][c] < 0 ? -a[r][c] : a[r][c]) > (a[p][c] < 0 ? -a[p][c] : a[p][c]))
         p = r;
     for (int k = 0; k < 2 * N; ++k) {
-      const double t = a[c][k];
+      const R t = a[c][k];
       a[c][k] = a[p][k];
       a[p][k] = t;
     }
-    const double d = a[c][c];
+    const R d = a[c][c];
     for (int k = 0; k < 2 * N; ++k)
       a[c][k] /= d;
     for (int r = 0; r < N; ++r) {
       if (r == c)
         continue;
-      const double f = a[r][c];
+      const R f = a[r][c];
       for (int k = 0; k < 2 * N; ++k)
         a[r][k] -= f * a[c][k];
     }

@@ -4,10 +4,15 @@
 // idea of Wu's iNavFIter (Y. Wu, IEEE Trans. AES 56(3), 2020) with monomials instead of Chebyshev
 // polynomials:
 //   a_0 = 1,  a_{j+1} = 1/(2(j+1)) Σ_i a_{j−i} ⊗ c_i,   q_{b(k)}^{b(k−1)} = Σ_{j≤M} a_j.
-// Errors: the fit (zero when ω is a polynomial of degree < N) and the truncation, (|ϕ|/2)^{M+1}/(M+1)!
-// relative (< 1e-16 for |ϕ| < 0.6 rad per update with M = 12). Classical coning drift measured ∝ h^{2N}
-// with a smaller constant than the compressed N-sample form (kernels/tests/high_order_test.cpp).
-// Cost, N = 4, M = 12: ≈ 42 quaternion-by-vector products + the fit, ≈ 1000 flops against ≈ 60 for the
+// Errors: the fit (zero when ω is a polynomial of degree < N) and the truncation. The series converges
+// like the coefficients of exp(Σ |c_i| τ^{i+1} / (2(i+1))), so the top coefficient sets M: a_j falls only
+// as (|c_{N−1}|/2N)^{j/N}; M = 20 keeps the truncation < 1e-16 for |c_3| ≲ 0.01 rad (a cubic part of 1e-2
+// rad over the update) and |ϕ| ≲ 1 rad, where M = 12 left 1e-13 (high_order_test.cpp). Classical coning drift
+// measured ∝ h^{2N−2} (h⁶ for N = 4): the plain fit is not the coning-optimal one (Ignagni, JGCD 13(2), 1990,
+// shows the same of Miller's fit), so at the second order in α the compressed form is better. What the series
+// buys is every order in α: the compressed forms drift at α⁴ too, this one does not, and it is exact for
+// polynomial rates (kernels/tests/high_order_test.cpp: at α = 0.1, ΩT = 0.2 it drifts ≈ 15 times less than
+// quat4). Cost, N = 4, M = 20: 74 quaternion-by-vector products + the fit, ≈ 1700 flops against ≈ 60 for the
 // 4-sample compressed form; no transcendental function.
 #pragma once
 
@@ -49,10 +54,10 @@ inline Quat<T> taylor_body_quat(const std::array<Vec3<T>, N>& c) {
   return sum;
 }
 
-template <int N, int M = 12, Epoch Z = Epoch::midpoint>
+template <int N, int M = 20, Epoch Z = Epoch::midpoint>
 struct PolynomialTaylor {
   static constexpr Epoch kZeta = Z;
-  static constexpr int kConingOrder = 2 * N;  ///< measured in kernels/tests/high_order_test.cpp
+  static constexpr int kConingOrder = 2 * N - 2;  ///< measured in kernels/tests/high_order_test.cpp
 
   template <class T>
   static Vec3<T> to_nav(const NavState<T>& s, const Vec3<T>& v_b) {

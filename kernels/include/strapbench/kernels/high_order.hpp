@@ -1,7 +1,8 @@
-// The high-order kernel: polynomial fit of ω and f over 4 samples with Taylor series of degree 12 for both
+// The high-order kernel: polynomial fit of ω and f over 4 samples with Taylor series of degree 20 for both
 // the attitude and the specific-force integral (attitude/taylor_attitude.hpp, velocity/taylor_velocity.hpp),
-// two-pass mid-point terms. It aims at the limit of double precision for smooth motion; it pays ≈ 3000 flops
-// per update against ≈ 300 for quat4.
+// two-pass mid-point terms. It aims at the limit of double precision for smooth motion (exact for rates and
+// forces that are cubics over the update; no α⁴ coning floor); it pays ≈ 5500 flops per update against ≈ 300
+// for quat4, and its classical coning and sculling orders are 6, not quat4's 8.
 #pragma once
 
 #include "strapbench/attitude/taylor_attitude.hpp"
@@ -14,14 +15,14 @@
 namespace strapbench {
 
 struct Taylor4
-    : Composed<4, attitude::PolynomialTaylor<4, 12, Epoch::midpoint>,
-               velocity::Algorithm<sculling::PolynomialTaylor<4, 12>, gravity::TwoPass>, position::Midpoint> {
+    : Composed<4, attitude::PolynomialTaylor<4, 20, Epoch::midpoint>,
+               velocity::Algorithm<sculling::PolynomialTaylor<4, 20>, gravity::TwoPass>, position::Midpoint> {
   static constexpr KernelInfo kInfo{
       "taylor4",
-      "4-sample polynomial fit + degree-12 Taylor series for attitude and velocity",
+      "4-sample polynomial fit + degree-20 Taylor series for attitude and velocity",
       "Wu, IEEE Trans. AES 56(3), 2020 (iNavFIter), monomial basis; Miller, JGCD 6(4), 1983",
-      8,
-      8,
+      6,
+      6,
       kSamples};
 };
 

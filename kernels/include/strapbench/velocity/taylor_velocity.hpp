@@ -3,9 +3,9 @@
 // (dR/dτ = R [ω×]: R_0 = I, R_{j+1} = 1/(j+1) Σ_i R_{j−i} [c_i×]) and integrate exactly:
 //   Δv_b = ∫₀¹ R(τ) f(τ) dτ = Σ_j R_j g_j,   g_j = Σ_i d_i / (i + j + 1).
 // Rotation and sculling together, exact when ω and f are polynomials of degree < N (up to the truncation
-// at degree M); classical sculling error measured ∝ h^{2N}. Cost, N = 4, M = 12: ≈ 126 cross products and
-// 13 matrix-vector products, ≈ 2000 flops; it does not share the attitude's series (a different one: R, not
-// q).
+// at degree M); classical sculling error measured ∝ h^{2N−2}, as its attitude twin. Cost, N = 4, M = 20: ≈
+// 222 cross products and 21 matrix-vector products, ≈ 3500 flops; it does not share the attitude's series (a
+// different one: R, not q).
 #pragma once
 
 #include <array>
@@ -18,9 +18,9 @@
 
 namespace strapbench::sculling {
 
-template <int N, int M = 12>
+template <int N, int M = 20>
 struct PolynomialTaylor {
-  static constexpr int kOrder = 2 * N;
+  static constexpr int kOrder = 2 * N - 2;
   template <class T, std::size_t K>
   static Vec3<T> body_dv(const NavState<T>& /*s*/, std::span<const Increment<T>, K> in) {
     static_assert(K == std::size_t(N), "the update must carry exactly N samples");
