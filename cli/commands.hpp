@@ -8,5 +8,6 @@ int cmd_mechanize(int argc, char** argv, int first);
 int cmd_kernels(int argc, char** argv, int first);
 int cmd_demo(int argc, char** argv, int first);
 int cmd_propagate(int argc, char** argv, int first);
+int cmd_reference(int argc, char** argv, int first);
 
 }  // namespace strapbench::cli

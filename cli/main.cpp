@@ -23,6 +23,7 @@ constexpr Command kCommands[] = {
      strapbench::cli::cmd_mechanize},
     {"kernels", "print the kernel catalogue", strapbench::cli::cmd_kernels},
     {"propagate", "many vehicles at once on the batch engine (SIMD packs, threads)", strapbench::cli::cmd_propagate},
+    {"reference", "exact IMU increments and truth of analytic motions", strapbench::cli::cmd_reference},
 };
 
 int usage(std::FILE* to) {

@@ -1,0 +1,21 @@
+// Writing a reference run: DIR/imu.txt, DIR/truth.txt (io's writers) and DIR/meta.json, each atomically.
+#pragma once
+
+#include <string>
+
+#include "strapbench/reference/catalogue.hpp"
+#include "strapbench/reference/generator.hpp"
+
+namespace strapbench::reference {
+
+/// The metadata of a run as JSON: motion, parameters (SI and as shown), rate, duration, quadrature, Earth
+/// model, tool version.
+std::string meta_json(const MotionInfo& motion, const ParamValues& params, const GenerateOptions& opt,
+                      const ReferenceData& data);
+
+/// Creates `dir` if needed and writes the three files; meta.json last, so that its presence means the run
+/// is complete.
+void write_reference(const std::string& dir, const MotionInfo& motion, const ParamValues& params,
+                     const GenerateOptions& opt, const ReferenceData& data);
+
+}  // namespace strapbench::reference

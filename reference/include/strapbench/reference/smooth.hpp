@@ -1,0 +1,50 @@
+// Smooth (analytic) building blocks for motions: tanh steps, their exact integrals, windows, and the map
+// from local north/east/up offsets to geodetic coordinates. Analytic pieces keep every derivative
+// continuous, so quadrature converges geometrically and kernels' error orders can be measured.
+#pragma once
+
+#include "strapbench/earth/wgs84.hpp"
+#include "strapbench/reference/jet.hpp"
+
+namespace strapbench::reference {
+
+/// σ(t) = ½ (1 + tanh((t − t_c)/τ)): 0 → 1 around t_c; peak slope 1/(2τ).
+template <class S>
+inline S step(const S& t, double t_c, double tau) {
+  return S(0.5) * (S(1) + tanh((t - t_c) / tau));
+}
+/// ∫_{−∞}^t σ = ½ [(t − t_c) + τ log cosh((t − t_c)/τ) + τ log 2]: exact, so a speed made of steps has a
+/// closed-form distance.
+template <class S>
+inline S step_integral(const S& t, double t_c, double tau) {
+  const S x = (t - t_c) / tau;
+  return S(0.5) * ((t - t_c) + tau * log_cosh(x) + tau * 0.693147180559945309417232121458176568L);
+}
+/// 1 on (a, b), 0 outside, with tanh edges of time constant τ.
+template <class S>
+inline S window(const S& t, double a, double b, double tau) {
+  return step(t, a, tau) - step(t, b, tau);
+}
+
+/// Maps local offsets (north, east, up) [m] from an origin to geodetic coordinates with the origin's radii:
+/// lat = lat0 + north/(R_M0 + h0), lon = lon0 + east/((R_N0 + h0) cos lat0), h = h0 + up. A smooth
+/// closed-form map, not a projection: the truth is whatever it gives, and v^n follows exactly from it.
+struct LocalOrigin {
+  Real lat0, lon0, h0;
+  Real k_north, k_east;  ///< [rad/m]
+
+  LocalOrigin(double lat, double lon, double h) : lat0(lat), lon0(lon), h0(h) {
+    const auto [s, c] = sincos(Real(lat));
+    const auto r = wgs84::radii_from_sin(s);
+    k_north = 1 / (r.R_M + h0);
+    k_east = 1 / ((r.R_N + h0) * c);
+  }
+  template <class S>
+  void apply(const S& north, const S& east, const S& up, S& lat, S& lon, S& h) const {
+    lat = lat0 + north * k_north;
+    lon = lon0 + east * k_east;
+    h = h0 + up;
+  }
+};
+
+}  // namespace strapbench::reference

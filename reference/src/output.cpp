@@ -1,0 +1,73 @@
+#include "strapbench/reference/output.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "strapbench/earth/wgs84.hpp"
+#include "strapbench/io/error.hpp"
+#include "strapbench/io/text_table.hpp"
+
+#ifndef STRAPBENCH_VERSION
+#define STRAPBENCH_VERSION "unknown"
+#endif
+
+namespace strapbench::reference {
+
+namespace {
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\')
+      out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+std::string num(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+}  // namespace
+
+std::string meta_json(const MotionInfo& motion, const ParamValues& params, const GenerateOptions& opt,
+                      const ReferenceData& data) {
+  std::string j = "{\n";
+  j += "  \"motion\": " + quoted(motion.name) + ",\n";
+  j += "  \"physics\": " + quoted(motion.physics) + ",\n";
+  j += "  \"parameters\": {";
+  bool first = true;
+  for (const auto& spec : motion.params) {
+    const double v = params.get(spec.name);
+    j += std::string(first ? "\n" : ",\n") + "    " + quoted(spec.name) + ": {\"si\": " + num(v) +
+         ", \"value\": " + quoted(format_param(spec, v)) + "}";
+    first = false;
+  }
+  j += "\n  },\n";
+  j += "  \"rate_hz\": " + num(opt.rate) + ",\n";
+  j += "  \"duration_s\": " + num(opt.duration) + ",\n";
+  j += "  \"t0_s\": " + num(opt.t0) + ",\n";
+  j += "  \"samples\": " + std::to_string(data.imu.size()) + ",\n";
+  j += "  \"quadrature\": {\"rule\": \"Gauss-Legendre\", \"nodes\": " + std::to_string(data.rule.nodes) +
+       ", \"subintervals\": " + std::to_string(data.rule.subintervals) + "},\n";
+  j += "  \"earth_model\": {\"ellipsoid\": \"WGS84\", \"a_m\": " + num(wgs84::kA) +
+       ", \"f\": " + num(wgs84::kF) + ", \"omega_e_rad_s\": " + num(wgs84::kOmegaE) +
+       ", \"gravity\": \"normal gravity series (Torge 1989), earth/wgs84.hpp\"},\n";
+  j += "  \"files\": {\"imu\": \"imu.txt\", \"truth\": \"truth.txt\"},\n";
+  j += "  \"tool\": " + quoted(std::string("strapbench ") + STRAPBENCH_VERSION) + "\n";
+  return j + "}\n";
+}
+
+void write_reference(const std::string& dir, const MotionInfo& motion, const ParamValues& params,
+                     const GenerateOptions& opt, const ReferenceData& data) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw io::InputError("--out: cannot create directory '" + dir + "'" + (ec ? ": " + ec.message() : ""));
+  const std::filesystem::path d(dir);
+  io::write_file_atomic((d / "imu.txt").string(), io::format_imu(data.imu));
+  io::write_file_atomic((d / "truth.txt").string(), io::format_nav(data.truth));
+  io::write_file_atomic((d / "meta.json").string(), meta_json(motion, params, opt, data));
+}
+
+}  // namespace strapbench::reference
