@@ -134,6 +134,11 @@ class VehicleBatch {
     std::array<Increment<Batch>, kSamples> m;
     for (std::size_t p = first; p < last; ++p) {
       double* base = states_.data() + p * kPack;
+      // The next pack's state rows are 23 lines on 23 different pages, too many streams for the hardware
+      // prefetchers at N = 10^6: asked for one pack ahead, they arrive while this pack computes.
+      if (p + 1 < last)
+        for (int j = 0; j <= fields_; ++j)
+          __builtin_prefetch(base + kPack + std::size_t(j) * stride_, 1);
       NavState<Batch> s;
       load_pack(s, base, stride_);
       Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
