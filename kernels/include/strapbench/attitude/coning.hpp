@@ -42,7 +42,7 @@ struct OnePlusPrevious {
 
 /// Coefficients k_1 … k_{N−1} of the N-sample compressed forms, the optimum for classical coning of the
 /// polynomial-fit family (Ignagni, JGCD 13(2), 1990, "Optimal strapdown attitude integration algorithms";
-/// Savage, Strapdown Analytics, 2000, §7.1.1.1). Index [N][i−1].
+/// Savage, JGCD 21(1), 1998). Index [N][i−1].
 inline constexpr double kMultiSample[6][4] = {{},
                                               {},
                                               {2.0 / 3.0},

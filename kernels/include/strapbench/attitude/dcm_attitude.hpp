@@ -1,5 +1,5 @@
 // Attitude algorithm: the DCM C_bn itself, C_bn(k) = C_{n(k−1)}^{n(k)} C_bn(k−1) C_{b(k)}^{b(k−1)}
-// (Titterton & Weston, 2nd ed., §11.2.2; Savage, Strapdown Analytics, §7.1.1.3), with the body matrix from
+// (Titterton & Weston, 2nd ed., 2004; Savage, JGCD 21(1), 1998), with the body matrix from
 // the exponential policy E applied to the coning policy's ϕ, the navigation-frame matrix the exact Rodrigues
 // matrix of −ζ (ζ ≈ 1e-6 rad per update: never worth truncating), and a re-orthonormalization every
 // `Period` updates (0: never). q_bn is written from C_bn every update (Shepperd), for whoever reads it.

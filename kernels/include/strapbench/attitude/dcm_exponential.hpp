@@ -1,8 +1,8 @@
 // The DCM of a rotation vector, exp([ϕ×]) = I + a [ϕ×] + b [ϕ×]², exactly (Rodrigues: a = sin x / x,
 // b = (1 − cos x)/x²) or truncated as embedded code does, and re-orthonormalization.
 // Truncating the series at [ϕ×]^p leaves an error O(x^{p+1}) per update both in the rotation angle and in
-// orthogonality (Savage, Strapdown Analytics, 2000, §7.1.2; Titterton & Weston, Strapdown Inertial
-// Navigation Technology, 2nd ed., 2004, §11.2.2).
+// orthogonality (Savage, JGCD 21(1), 1998; Titterton & Weston, Strapdown Inertial
+// Navigation Technology, 2nd ed., 2004).
 #pragma once
 
 #include "strapbench/lane/mat3.hpp"
@@ -59,7 +59,7 @@ struct Order3 {
 };
 
 /// One Newton step towards the nearest orthogonal matrix, C ← C − ½(C Cᵀ − I) C: an orthogonality error ε
-/// becomes O(ε²) (Savage, Strapdown Analytics, 2000, §7.1.1.3; Titterton & Weston §11.2.2.2).
+/// becomes O(ε²) (Titterton & Weston, 2nd ed., 2004; Savage, JGCD 21(1), 1998).
 template <class T>
 inline Mat3<T> orthonormalized(const Mat3<T>& C) {
   const Mat3<T> CCt = C * transpose(C);

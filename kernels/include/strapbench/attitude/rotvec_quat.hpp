@@ -16,7 +16,7 @@ struct Exact {
 };
 
 /// q ≈ (1 − x²/8, ϕ/2). After normalization tan(θ/2) = (x/2)/(1 − x²/8): angle error θ − x = x³/24 + O(x⁵)
-/// per update, so a drift ∝ h² wherever ϕ keeps a direction (Savage, Strapdown Analytics, 2000, §7.1.2).
+/// per update, so a drift ∝ h² wherever ϕ keeps a direction (Savage, JGCD 21(1), 1998).
 struct Series2 {
   static constexpr int kOrder = 2;
   template <class T>

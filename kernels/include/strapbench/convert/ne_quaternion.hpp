@@ -3,7 +3,8 @@
 //   q_ne = q_z(λ) ⊗ q_y(−φ − π/2) ⊗ q_z(α)      (ZYZ; α = 0 is NED itself)
 // Its components are w = cβ cos((λ+α)/2), x = sβ sin((λ−α)/2), y = −sβ cos((λ−α)/2), z = cβ sin((λ+α)/2) with
 // cβ = cos(φ/2 + π/4) ≥ 0, sβ = sin(φ/2 + π/4) ≥ 0, so φ, λ and α come back with atan2 of products of
-// components and never a division by cos φ (Savage, Strapdown Analytics, 2000, ch. 4: position by C_N^E).
+// components and never a division by cos φ (the quaternion form of the position DCM C_N^E of Savage, JGCD
+// 21(2), 1998).
 #pragma once
 
 #include <cmath>
