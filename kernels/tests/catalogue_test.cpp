@@ -21,8 +21,11 @@ namespace {
 using test::kDeg;
 constexpr std::size_t L = kLanes<Batch>;
 
+// Not inlined: with FMA contraction each inlined copy of a step may be contracted differently, and two
+// copies would then differ in the last bit for reasons that have nothing to do with the lanes. One copy of
+// the machine code per kernel makes "the same lane gives the same bits" a fair test.
 template <class K, class T>
-void step(NavState<T>& s, const std::array<Increment<T>, K::kSamples>& in) {
+[[gnu::noinline]] void step(NavState<T>& s, const std::array<Increment<T>, K::kSamples>& in) {
   K::template step<T>(s, std::span<const Increment<T>, K::kSamples>(in));
 }
 
@@ -220,14 +223,11 @@ TEST(Catalogue, ACorruptLaneDisturbsNoNeighbourInAnyEntry) {
     for (std::size_t i = 0; i < L; ++i) {
       if (i == 2 || i == 3)
         continue;
-      // Equal to rounding, not always bit for bit: xsimd's sin/cos choose their argument reduction from all
-      // lanes at once (a NaN or Inf lane sends the whole batch down the wide-range path), which can move a
-      // neighbour's last bit. Anything more than that would be a real leak.
+      // Bit for bit: lane.hpp's sincos keeps xsimd's whole-pack choice of argument reduction from reaching
+      // ordinary lanes, and the step is one copy of machine code (see step above).
       const auto d = lane_fields(dirty, i), c = lane_fields(clean, i);
       for (std::size_t f = 0; f < d.size(); ++f)
-        EXPECT_LE(std::abs(d[f] - c[f]),
-                  4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(c[f])))
-            << K::kInfo.name << " lane " << i << " field " << f;
+        EXPECT_EQ(d[f], c[f]) << K::kInfo.name << " lane " << i << " field " << f;
     }
     EXPECT_TRUE(std::isnan(lane_get(dirty.q_bn.w, 2))) << K::kInfo.name;
   });

@@ -75,3 +75,33 @@ TEST(Quat, RotvecMatchesDcmAndRotate) {
 
 }  // namespace
 }  // namespace strapbench
+
+namespace strapbench {
+namespace {
+
+// Each lane's sin and cos must be what that value gives alone, bit for bit, whatever the other lanes hold.
+// xsimd picks its argument reduction from the largest lane (NaN counts as largest); this checks that the
+// reductions it may pick agree to the bit on every angle a navigation kernel takes the sine of (|x| ≤ 20π),
+// so that a NaN, Inf or huge neighbour cannot move an ordinary lane.
+TEST(LaneIsolation, SincosOfOneLaneIgnoresItsNeighbours) {
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  const double pool[] = {0.0,  1e-300, 0.3, 0.785398, 1.0,   1.6, 3.0,  -2.5,
+                         10.0, 60.0,   1e3, 1e7,      1e300, inf, -inf, nan};
+  constexpr std::size_t n = sizeof(pool) / sizeof(pool[0]);
+  for (std::size_t shift = 0; shift < n; ++shift) {
+    alignas(64) double in[kLanes<Batch>];
+    for (std::size_t i = 0; i < kLanes<Batch>; ++i)
+      in[i] = pool[(shift + 3 * i) % n];
+    const auto [s, c] = sincos(Batch::load_aligned(in));
+    for (std::size_t i = 0; i < kLanes<Batch>; ++i) {
+      if (!(std::abs(in[i]) <= 20.0 * M_PI))
+        continue;                                  // beyond 20π only within 1 ulp is promised
+      const auto [s1, c1] = sincos(Batch(in[i]));  // the same value in every lane
+      EXPECT_EQ(lane_get(s, i), lane_get(s1, 0)) << in[i] << " shift " << shift;
+      EXPECT_EQ(lane_get(c, i), lane_get(c1, 0)) << in[i] << " shift " << shift;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace strapbench
