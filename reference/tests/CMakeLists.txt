@@ -1,2 +1,6 @@
 set(_libs strapbench::reference)
 strapbench_add_test(NAME reference_jet_test SOURCES jet_test.cpp LIBS ${_libs} LABELS unit)
+strapbench_add_test(NAME reference_closed_form_test SOURCES closed_form_test.cpp LIBS ${_libs} LABELS unit)
+strapbench_add_test(NAME reference_quadrature_test SOURCES quadrature_test.cpp LIBS ${_libs} LABELS unit)
+strapbench_add_test(NAME reference_finite_difference_test SOURCES finite_difference_test.cpp LIBS ${_libs} LABELS unit)
+strapbench_add_test(NAME reference_roundtrip_test SOURCES roundtrip_test.cpp LIBS ${_libs} LABELS unit)

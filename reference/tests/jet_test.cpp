@@ -53,11 +53,10 @@ TEST(Jet, ElementaryFunctionsMatchClosedFormDerivatives) {
   const J a = atanh(0.5 * x), b = 0.5 * log((1 + 0.5 * x) / (1 - 0.5 * x));
   for (int k = 0; k <= 3; ++k)
     EXPECT_NEAR(double(a.c[k]), double(b.c[k]), 1e-15);
-  // log cosh: derivative tanh
-  const J lc = log_cosh(x), th = tanh(x);
-  EXPECT_NEAR(double(lc.c[0]), std::log(std::cosh(0.7)), 1e-15);
-  for (int k = 1; k <= 3; ++k)
-    EXPECT_NEAR(double(lc.c[k] * k), double(th.c[k - 1]), 1e-15);
+  // log1p(t³): derivative 3t²/(1 + t³), checked against log(1 + t³)
+  const J l1 = log1p(x * x * x), l2 = log(J(1) + x * x * x);
+  for (int k = 0; k <= 3; ++k)
+    EXPECT_NEAR(double(l1.c[k]), double(l2.c[k]), 1e-15);
 }
 
 TEST(Jet, NestedJetGivesDerivativeOfDerivative) {

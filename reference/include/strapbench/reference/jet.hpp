@@ -79,10 +79,14 @@ inline Real atan2(Real y, Real x) {
   // First-order correction for the parts of x and y that double cannot hold.
   return std::atan2(yd, xd) + (xd * (y - yd) - yd * (x - xd)) / (x * x + y * y);
 }
-/// log cosh x = |x| + log(1 + e^{−2|x|}) − log 2: the integral of tanh, stable for any |x|.
-inline Real log_cosh(Real x) {
-  const Real ax = x < 0 ? -x : x;
-  return ax + std::log1p(std::exp(-2.0 * static_cast<double>(ax))) - 0.693147180559945309417232121458176568L;
+inline Real log1p(Real x) {
+  const double xd = static_cast<double>(x);
+  return std::log1p(xd) + (x - xd) / (1.0L + x);
+}
+/// 1 − tanh²x without the cancellation of that form for large |x|: 4e/(1 + e)², e = exp(−2|x|).
+inline Real sech2(Real x) {
+  const Real e = exp(-2 * (x < 0 ? -x : x));
+  return 4 * e / ((1 + e) * (1 + e));
 }
 inline Real value(Real x) {
   return x;
@@ -314,7 +318,11 @@ template <class T, int N>
 inline Jet<T, N> tanh(const Jet<T, N>& a) {
   Jet<T, N> y, g;  // g = 1 − y², filled as far as known
   y.c[0] = tanh(a.c[0]);
-  g.c[0] = T(1) - y.c[0] * y.c[0];
+  if constexpr (std::is_same_v<T, Real>) {
+    g.c[0] = sech2(a.c[0]);  // exact to rounding where tanh saturates
+  } else {
+    g.c[0] = T(1) - y.c[0] * y.c[0];
+  }
   for (int k = 1; k <= N; ++k) {
     T s = a.c[1] * g.c[k - 1];
     for (int j = 2; j <= k; ++j)
@@ -327,12 +335,12 @@ inline Jet<T, N> tanh(const Jet<T, N>& a) {
   }
   return y;
 }
-/// y = log cosh a, y' = tanh(a) a' (the integral of a tanh step).
+/// y = log(1 + a), y' = a' / (1 + a): accurate for small a, where log(1 + a) would round 1 + a.
 template <class T, int N>
-inline Jet<T, N> log_cosh(const Jet<T, N>& a) {
-  const Jet<T, N> g = tanh(a);
+inline Jet<T, N> log1p(const Jet<T, N>& a) {
+  const Jet<T, N> g = Jet<T, N>(1) / (Jet<T, N>(1) + a);
   Jet<T, N> y;
-  y.c[0] = log_cosh(a.c[0]);
+  y.c[0] = log1p(a.c[0]);
   for (int k = 1; k <= N; ++k) {
     T s = a.c[1] * g.c[k - 1];
     for (int j = 2; j <= k; ++j)

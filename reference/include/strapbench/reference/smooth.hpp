@@ -1,5 +1,5 @@
-// Smooth (analytic) building blocks for motions: tanh steps, their exact integrals, windows, and the map
-// from local north/east/up offsets to geodetic coordinates. Analytic pieces keep every derivative
+// Smooth (analytic) building blocks for motions: logistic (tanh) steps, their exact integrals, windows, and
+// the map from local north/east/up offsets to geodetic coordinates. Analytic pieces keep every derivative
 // continuous, so quadrature converges geometrically and kernels' error orders can be measured.
 #pragma once
 
@@ -8,17 +8,33 @@
 
 namespace strapbench::reference {
 
-/// σ(t) = ½ (1 + tanh((t − t_c)/τ)): 0 → 1 around t_c; peak slope 1/(2τ).
+/// The logistic function 1/(1 + e^{−y}) and its integral softplus(y) = log(1 + e^y), each in the form that
+/// keeps full relative accuracy on its side of zero (no 1 + tanh or x + log cosh x cancellations: a vehicle
+/// at rest before a step must see exactly the tiny speed the step gives it, not rounding noise).
+template <class S>
+inline S logistic(const S& y) {
+  if (value(y) < 0) {
+    const S e = exp(y);
+    return e / (S(1) + e);
+  }
+  return S(1) / (S(1) + exp(-y));
+}
+template <class S>
+inline S softplus(const S& y) {
+  if (value(y) < 0)
+    return log1p(exp(y));
+  return y + log1p(exp(-y));
+}
+
+/// σ(t) = ½ (1 + tanh((t − t_c)/τ)) = logistic(2(t − t_c)/τ): 0 → 1 around t_c; peak slope 1/(2τ).
 template <class S>
 inline S step(const S& t, double t_c, double tau) {
-  return S(0.5) * (S(1) + tanh((t - t_c) / tau));
+  return logistic((t - t_c) * (2.0 / tau));
 }
-/// ∫_{−∞}^t σ = ½ [(t − t_c) + τ log cosh((t − t_c)/τ) + τ log 2]: exact, so a speed made of steps has a
-/// closed-form distance.
+/// ∫_{−∞}^t σ = (τ/2) softplus(2(t − t_c)/τ): exact, so a speed made of steps has a closed-form distance.
 template <class S>
 inline S step_integral(const S& t, double t_c, double tau) {
-  const S x = (t - t_c) / tau;
-  return S(0.5) * ((t - t_c) + tau * log_cosh(x) + tau * 0.693147180559945309417232121458176568L);
+  return (0.5 * tau) * softplus((t - t_c) * (2.0 / tau));
 }
 /// 1 on (a, b), 0 outside, with tanh edges of time constant τ.
 template <class S>
