@@ -39,7 +39,7 @@ Vec3<Real> cone_integral(const motion::Coning& m, const Vec3<Real>& w, Real a, R
   return ((b - a) * ca) * w - sa * cross(U, w) + (1 - ca) * Iuu_w;
 }
 
-TEST(ClosedForm, ConingIncrementsMatchTheAnalyticIntegralOfTheBodyRate) {
+TEST(ReferenceClosedForm, ConingIncrementsMatchTheAnalyticIntegralOfTheBodyRate) {
   for (const char* params : {"", "alpha=10deg,omega=0.5Hz,yaw=30deg,lat=-60deg", "alpha=0.1deg,omega=20Hz"}) {
     const auto m = make<motion::Coning>(params);
     const TrajectoryOf<motion::Coning> tr(m);
@@ -67,7 +67,7 @@ TEST(ClosedForm, ConingIncrementsMatchTheAnalyticIntegralOfTheBodyRate) {
   }
 }
 
-TEST(ClosedForm, StationaryIncrementsAreEarthRateAndMinusGravity) {
+TEST(ReferenceClosedForm, StationaryIncrementsAreEarthRateAndMinusGravity) {
   const auto m = make<motion::Stationary>("lat=-30deg,h=800m,roll=5deg,pitch=-3deg,yaw=140deg");
   const TrajectoryOf<motion::Stationary> tr(m);
   GenerateOptions opt;
@@ -114,7 +114,7 @@ struct AlignedNed {
   Spectrum spectrum() const { return {}; }
 };
 
-TEST(ClosedForm, SeedMovingVehicleGyrosReadEarthPlusTransportRate) {
+TEST(ReferenceClosedForm, SeedMovingVehicleGyrosReadEarthPlusTransportRate) {
   for (const double lat_deg : {0.0, 30.0, -55.0, 80.0}) {
     const AlignedNed m{lat_deg * M_PI / 180, 3000.0, 120.0, -75.0};
     const Kinematics k = kinematics(m, 0.0L);
@@ -130,7 +130,7 @@ TEST(ClosedForm, SeedMovingVehicleGyrosReadEarthPlusTransportRate) {
   }
 }
 
-TEST(ClosedForm, ScullingRectifiesAtMinusAJ1) {
+TEST(ReferenceClosedForm, ScullingRectifiesAtMinusAJ1) {
   const auto m = make<motion::Sculling>("theta=10deg,accel=2m/s2,omega=5Hz,lat=20deg");
   const TrajectoryOf<motion::Sculling> tr(m);
   GenerateOptions opt;
@@ -187,7 +187,7 @@ void expect_ecef_agrees(const M& m, double t, Worst& worst) {
   EXPECT_LT(norm(rotate(q_ne0, k.v_n) - v_e), 1e-14 * (1 + norm(v_e))) << M::kName << " t=" << t;
 }
 
-TEST(ClosedForm, NedDerivationAgreesWithAnIndependentEcefDerivation) {
+TEST(ReferenceClosedForm, NedDerivationAgreesWithAnIndependentEcefDerivation) {
   Worst worst;
   test::for_each_motion([&](const auto& m) {
     for (const double t : {0.0, 0.37, 15.2, 101.0, 143.0, 271.5, 441.0, 599.0})

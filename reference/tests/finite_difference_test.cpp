@@ -38,7 +38,7 @@ Vec3<Real> ecef(const Kinematics& k) {
   return {(R_N + k.h) * cl * co, (R_N + k.h) * cl * so, (R_N * Real(1 - wgs84::kE2) + k.h) * sl};
 }
 
-TEST(FiniteDifference, JetDerivativesAgreeWithCentralDifferencesOfTheTruth) {
+TEST(ReferenceFiniteDifference, JetDerivativesAgreeWithCentralDifferencesOfTheTruth) {
   double worst_v = 0, worst_a = 0, worst_w = 0, worst_f = 0;
   test::for_each_motion([&](const auto& m) {
     using M = std::decay_t<decltype(m)>;

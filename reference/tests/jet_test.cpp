@@ -23,7 +23,7 @@ void expect_derivs(const J& j, Real f0, Real f1, Real f2, Real f3, double tol) {
               tol * (1 + std::abs((double)f3)));
 }
 
-TEST(Jet, ElementaryFunctionsMatchClosedFormDerivatives) {
+TEST(ReferenceJet, ElementaryFunctionsMatchClosedFormDerivatives) {
   const Real t = 0.7L;
   const J x = J::variable(t);
   const double tol = 1e-15;
@@ -59,7 +59,7 @@ TEST(Jet, ElementaryFunctionsMatchClosedFormDerivatives) {
     EXPECT_NEAR(double(l1.c[k]), double(l2.c[k]), 1e-15);
 }
 
-TEST(Jet, NestedJetGivesDerivativeOfDerivative) {
+TEST(ReferenceJet, NestedJetGivesDerivativeOfDerivative) {
   // f(u) = sin(u²) at u = s(t) = t³: d/dt [f'(s(t))] = f''(s) s'.
   const Real t = 0.9L;
   using J2 = Jet<Real, 2>;
@@ -73,7 +73,7 @@ TEST(Jet, NestedJetGivesDerivativeOfDerivative) {
   EXPECT_NEAR(double(fprime.c[1]), double(f2 * 3 * t * t), 1e-14);
 }
 
-TEST(Jet, ReducedSinCosIsAccurateForLargeArguments) {
+TEST(ReferenceJet, ReducedSinCosIsAccurateForLargeArguments) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<long double> u(-1e6L, 1e6L);
   for (int i = 0; i < 2000; ++i) {

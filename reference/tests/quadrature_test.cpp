@@ -12,7 +12,7 @@ namespace {
 
 using test::norm;
 
-TEST(Quadrature, GaussLegendreIsExactForDegreeTwoNMinusOne) {
+TEST(ReferenceQuadrature, GaussLegendreIsExactForDegreeTwoNMinusOne) {
   for (int n = 1; n <= 64; ++n) {
     const GaussLegendre& g = gauss_legendre(n);
     for (int p = 0; p <= 2 * n - 1; ++p) {
@@ -24,7 +24,7 @@ TEST(Quadrature, GaussLegendreIsExactForDegreeTwoNMinusOne) {
   }
 }
 
-TEST(Quadrature, RuleGrowsWithTheMotionsSpeed) {
+TEST(ReferenceQuadrature, RuleGrowsWithTheMotionsSpeed) {
   EXPECT_EQ(choose_rule({}, 0.1).nodes, 3);
   EXPECT_EQ(choose_rule({}, 0.1).subintervals, 1);
   const QuadratureRule slow = choose_rule({10.0, 1e300}, 1e-3), fast = choose_rule({10.0, 1e300}, 0.1);
@@ -43,7 +43,7 @@ double diff(const Vec3<Real>& a, const Vec3<Real>& b) {
 // cancels (sculling at 10 Hz integrates a 5 Hz roll rate over exactly half a period) |Δ| itself is near zero
 // and no finite precision could meet a bound relative to it. Where nothing cancels (|Δ| ≥ h max|integrand|/2)
 // the change is also reported relative to |Δ| alone.
-TEST(Quadrature, DoublingNodesOrPiecesMovesNoIncrementByMoreThan1em15) {
+TEST(ReferenceQuadrature, DoublingNodesOrPiecesMovesNoIncrementByMoreThan1em15) {
   double worst = 0, worst_strict = 0;
   test::for_each_motion([&](const auto& m) {
     using M = std::decay_t<decltype(m)>;

@@ -89,7 +89,7 @@ struct Case {
   double tol_att, tol_vel, tol_pos;  // [rad], [m/s], [m]
 };
 
-TEST(RoundTrip, HighOrderIntegrationOfTheIncrementsReproducesTheTruth) {
+TEST(ReferenceRoundTrip, HighOrderIntegrationOfTheIncrementsReproducesTheTruth) {
   const Case cases[] = {
       {"stationary", "lat=-30deg,roll=5deg,pitch=-3deg,yaw=40deg", 0, 600, 10, 1e-15, 1e-11, 1e-9},
       {"cruise", "", 0, 120, 100, 1e-12, 1e-10, 1e-8},

@@ -1,0 +1,83 @@
+// Parameters with units, the motion catalogue, and the errors a user sees.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "strapbench/io/error.hpp"
+#include "strapbench/reference/catalogue.hpp"
+#include "strapbench/reference/generator.hpp"
+
+namespace strapbench::reference {
+namespace {
+
+TEST(ReferenceParams, UnitsConvertToSi) {
+  EXPECT_DOUBLE_EQ(parse_quantity("1deg", Quantity::kAngle, "x"), M_PI / 180);
+  EXPECT_DOUBLE_EQ(parse_quantity(" 0.5 rad", Quantity::kAngle, "x"), 0.5);
+  EXPECT_DOUBLE_EQ(parse_quantity("2Hz", Quantity::kAngularRate, "x"), 4 * M_PI);
+  EXPECT_DOUBLE_EQ(parse_quantity("90deg/s", Quantity::kAngularRate, "x"), M_PI / 2);
+  EXPECT_DOUBLE_EQ(parse_quantity("3rad/s", Quantity::kAngularRate, "x"), 3);
+  EXPECT_DOUBLE_EQ(parse_quantity("60rpm", Quantity::kAngularRate, "x"), 2 * M_PI);
+  EXPECT_DOUBLE_EQ(parse_quantity("1.5km", Quantity::kLength, "x"), 1500);
+  EXPECT_DOUBLE_EQ(parse_quantity("36km/h", Quantity::kSpeed, "x"), 10);
+  EXPECT_DOUBLE_EQ(parse_quantity("2g", Quantity::kAcceleration, "x"), 2 * 9.80665);
+  EXPECT_DOUBLE_EQ(parse_quantity("1e-3m/s2", Quantity::kAcceleration, "x"), 1e-3);
+  EXPECT_DOUBLE_EQ(parse_quantity("2min", Quantity::kTime, "x"), 120);
+  EXPECT_DOUBLE_EQ(parse_quantity("-7", Quantity::kLength, "x"), -7);
+  EXPECT_THROW(parse_quantity("2parsec", Quantity::kLength, "x"), io::InputError);
+  EXPECT_THROW(parse_quantity("2Hz", Quantity::kLength, "x"), io::InputError);  // right unit, wrong quantity
+  EXPECT_THROW(parse_quantity("deg", Quantity::kAngle, "x"), io::InputError);
+}
+
+TEST(ReferenceParams, CatalogueHasEveryMotionWithDocumentedParameters) {
+  for (const char* name :
+       {"stationary", "cruise", "coning", "sculling", "spin-cone", "drive", "flight", "high-dynamics"}) {
+    const MotionInfo* m = find_motion(name);
+    ASSERT_NE(m, nullptr) << name;
+    EXPECT_FALSE(m->physics.empty());
+    EXPECT_GT(m->default_duration, 0);
+    for (const auto& p : m->params) {
+      EXPECT_FALSE(p.doc.empty()) << name << " " << p.name;
+      EXPECT_GE(p.default_si, p.min_si) << name << " " << p.name;
+      EXPECT_LE(p.default_si, p.max_si) << name << " " << p.name;
+    }
+    EXPECT_NE(make_motion(name, "", nullptr), nullptr);
+  }
+}
+
+TEST(ReferenceParams, OverridesAndErrors) {
+  ParamValues p;
+  make_motion("coning", "alpha=2deg, omega=0.5Hz", &p);
+  EXPECT_DOUBLE_EQ(p.get("alpha"), 2 * M_PI / 180);
+  EXPECT_DOUBLE_EQ(p.get("omega"), M_PI);
+  EXPECT_DOUBLE_EQ(p.get("lat"), M_PI / 4);  // default kept
+  auto message = [](auto&& f) {
+    try {
+      f();
+    } catch (const io::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message([] { make_motion("nosuch", "", nullptr); }).find("unknown motion 'nosuch'"),
+            std::string::npos);
+  EXPECT_NE(message([] { make_motion("coning", "beta=1deg", nullptr); }).find("no parameter 'beta'"),
+            std::string::npos);
+  EXPECT_NE(message([] { make_motion("coning", "alpha=1m", nullptr); }).find("unknown unit 'm'"),
+            std::string::npos);
+  EXPECT_NE(message([] { make_motion("coning", "alpha", nullptr); }).find("not name=value"),
+            std::string::npos);
+  EXPECT_NE(message([] { make_motion("coning", "alpha=1deg,alpha=2deg", nullptr); }).find("twice"),
+            std::string::npos);
+  EXPECT_NE(message([] { make_motion("stationary", "lat=95deg", nullptr); }).find("outside"),
+            std::string::npos);
+  EXPECT_THROW(sample_count(0.5, 10), io::InputError);
+  EXPECT_THROW(sample_count(2e6, 10), io::InputError);
+  EXPECT_THROW(sample_count(100, 0), io::InputError);
+  EXPECT_THROW(sample_count(100, 0.001), io::InputError);  // shorter than one sample
+  EXPECT_THROW(sample_count(1e6, 1e3), io::InputError);    // too many samples for one file
+  EXPECT_EQ(sample_count(1000, 600), 600000);
+  EXPECT_EQ(sample_count(3, 0.7), 2);
+}
+
+}  // namespace
+}  // namespace strapbench::reference
