@@ -9,7 +9,6 @@
 //   flops/vstep             exact, from the kernel instantiated with a counting scalar (counting.hpp)
 //   GFLOP/s, frac_fma_peak  arithmetic throughput and its fraction of the measured FMA peak (same threads)
 //   B/vstep, frac_triad_bw  modelled memory traffic per vehicle-step and its fraction of the triad bandwidth
-// counting.hpp first: it declares strapbench::select for Counted before any kernel's qualified use of it.
 #include "counting.hpp"
 
 #include <benchmark/benchmark.h>

@@ -94,16 +94,10 @@ class Counted {
   friend Counted nearbyint(Counted a) { return ++g_ops.add, Counted(std::nearbyint(a.v)); }
   friend Counted copysign(Counted a, Counted b) { return ++g_ops.add, Counted(std::copysign(a.v, b.v)); }
 
+  // Found by argument-dependent lookup from any kernel header, whatever the include order.
+  friend Counted select(bool m, Counted a, Counted b) { return ++g_ops.select, m ? a : b; }
   friend bool lane_isfinite(Counted a) { return std::isfinite(a.v); }
   friend double lane_get(Counted a, std::size_t) { return a.v; }
 };
 
 }  // namespace strapbench::bench
-
-namespace strapbench {
-/// For kernels that call strapbench::select qualified (no ADL): visible to them because bench sources
-/// include this header before any kernel header.
-inline bench::Counted select(bool m, bench::Counted a, bench::Counted b) {
-  return ++bench::g_ops.select, m ? a : b;
-}
-}  // namespace strapbench

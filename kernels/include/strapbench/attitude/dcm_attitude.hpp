@@ -39,7 +39,7 @@ struct Dcm {
     } else if constexpr (Period > 1) {
       const T phase = s.dcm_phase + T(1.0);
       const auto due = phase >= T(double(Period));
-      C = dcm::select(due, dcm::orthonormalized(C), C);
+      C = select(due, dcm::orthonormalized(C), C);
       s.dcm_phase = select(due, T(0.0), phase);
     }
     s.C_bn = C;

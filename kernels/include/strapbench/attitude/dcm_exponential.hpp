@@ -71,14 +71,4 @@ inline Mat3<T> orthonormalized(const Mat3<T>& C) {
   return out;
 }
 
-/// Per-lane choice of a whole matrix.
-template <class M, class T>
-inline Mat3<T> select(const M& m, const Mat3<T>& a, const Mat3<T>& b) {
-  Mat3<T> out;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      out.m[r][c] = strapbench::select(m, a.m[r][c], b.m[r][c]);
-  return out;
-}
-
 }  // namespace strapbench::dcm

@@ -50,6 +50,15 @@ inline Mat3<T> operator*(const std::type_identity_t<T>& s, const Mat3<T>& A) {
       C.m[r][c] = s * A.m[r][c];
   return C;
 }
+/// Per-lane choice of a whole matrix.
+template <class M, class T>
+inline Mat3<T> select(const M& m, const Mat3<T>& a, const Mat3<T>& b) {
+  Mat3<T> out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      out.m[r][c] = select(m, a.m[r][c], b.m[r][c]);
+  return out;
+}
 template <class T>
 inline Mat3<T> transpose(const Mat3<T>& A) {
   Mat3<T> C;
