@@ -10,3 +10,4 @@ strapbench_add_test(NAME reference_mechanize_test SOURCES mechanize_test.cpp LIB
                     LABELS validation)
 target_compile_definitions(reference_mechanize_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
 add_dependencies(reference_mechanize_test strapbench)
+strapbench_add_test(NAME reference_body_interval_test SOURCES body_interval_test.cpp LIBS ${_libs} LABELS unit)
