@@ -2,9 +2,9 @@
 add_library(strapbench_cli_args STATIC args.cpp)
 target_link_libraries(strapbench_cli_args PUBLIC strapbench::io PRIVATE strapbench_options)
 
-add_executable(strapbench main.cpp cmd_demo.cpp cmd_kernels.cpp cmd_mechanize.cpp cmd_reference.cpp)
+add_executable(strapbench main.cpp cmd_suite.cpp cmd_kernels.cpp cmd_mechanize.cpp cmd_reference.cpp)
 target_link_libraries(strapbench PRIVATE strapbench_cli_args strapbench::io strapbench::kernels strapbench::reference
-                                         strapbench_options)
+                                         strapbench::validate strapbench_options)
 # propagate: the batch engine, threaded with OpenMP.
 target_sources(strapbench PRIVATE cmd_propagate.cpp)
 target_link_libraries(strapbench PRIVATE OpenMP::OpenMP_CXX)

@@ -17,12 +17,13 @@ struct Command {
 
 // One line per subcommand.
 constexpr Command kCommands[] = {
-    {"demo", "the main job: the suite's headline results (today: seed at rest, errors after 1 h)",
-     strapbench::cli::cmd_demo},
+    {"suite", "the main job: seed at rest for 1 h, then every kernel against the reference motions",
+     strapbench::cli::cmd_suite},
     {"mechanize", "run a kernel over an IMU increment file from an initial state",
      strapbench::cli::cmd_mechanize},
     {"kernels", "print the kernel catalogue", strapbench::cli::cmd_kernels},
-    {"propagate", "many vehicles at once on the batch engine (SIMD packs, threads)", strapbench::cli::cmd_propagate},
+    {"propagate", "many vehicles at once on the batch engine (SIMD packs, threads)",
+     strapbench::cli::cmd_propagate},
     {"reference", "exact IMU increments and truth of analytic motions", strapbench::cli::cmd_reference},
 };
 

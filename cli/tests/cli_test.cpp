@@ -123,13 +123,13 @@ TEST_F(Cli, BadInputStopsWithFileLineAndNonZeroExit) {
   }
 }
 
-TEST_F(Cli, KernelsListsTheCatalogueAndDemoRuns) {
+TEST_F(Cli, KernelsListsTheCatalogueAndSuiteChecksItsOptions) {
   const Result k = run("kernels --names");
   ASSERT_EQ(k.code, 0);
   EXPECT_EQ(k.out.rfind("seed\n", 0), 0u);
-  const Result d = run("demo");
-  ASSERT_EQ(d.code, 0) << d.err;
-  EXPECT_NE(d.out.find("seed kernel"), std::string::npos);
+  const Result d = run("suite --rate 5");
+  EXPECT_EQ(d.code, 2);
+  EXPECT_NE(d.err.find("--rate: must be within"), std::string::npos);
   const Result u = run("nosuchcommand");
   EXPECT_EQ(u.code, 2);
   EXPECT_NE(u.err.find("unknown command"), std::string::npos);

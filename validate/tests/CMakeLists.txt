@@ -1,0 +1,4 @@
+strapbench_add_test(NAME validate_errors_test SOURCES errors_test.cpp
+                    LIBS strapbench::validate strapbench::reference LABELS unit)
+strapbench_add_test(NAME validate_accuracy_test SOURCES accuracy_test.cpp
+                    LIBS strapbench::validate strapbench::reference LABELS validation)
