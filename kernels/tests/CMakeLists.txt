@@ -11,7 +11,8 @@ strapbench_add_test(NAME kernels_batch_test SOURCES batch_test.cpp LIBS ${_libs}
 if(NOT STRAPBENCH_SANITIZE)
   add_test(NAME kernels_package_consumer
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
   set_tests_properties(kernels_package_consumer PROPERTIES LABELS unit)
 endif()
 strapbench_add_test(NAME kernels_coning_test SOURCES coning_test.cpp LIBS ${_libs} LABELS unit)
