@@ -40,8 +40,9 @@ TEST(Catalogue, MetadataIsComplete) {
   for_each_kernel([&]<class K>() {
     const KernelInfo& i = K::kInfo;
     const std::string name(i.name);
-    if (index++ == 0)
+    if (index++ == 0) {
       EXPECT_EQ(name, "seed");
+    }
     EXPECT_TRUE(names.insert(name).second) << "duplicate " << name;
     for (char c : name)
       EXPECT_TRUE(std::islower(c) || std::isdigit(c) || c == '-') << name;
@@ -107,56 +108,13 @@ NavState<double> lane_initial(std::size_t lane) {
                                    Vec3<double>{10.0 * lane, -5.0, 0.1}, lat, 0.2 * lane, 100.0 * lane);
 }
 
-NavState<Batch> pack(const std::array<NavState<double>, L>& s) {
-  std::array<std::array<double, NavState<double>::kFields>, L> flat;
-  for (std::size_t i = 0; i < L; ++i) {
-    int j = 0;
-    auto copy = s[i];
-    copy.for_each_field([&](double& v) { flat[i][j++] = v; });
-  }
-  NavState<Batch> out;
-  int field = 0;
-  out.for_each_field([&](Batch& dst) {
-    alignas(64) double buf[L];
-    for (std::size_t i = 0; i < L; ++i)
-      buf[i] = flat[i][field];
-    dst = Batch::load_aligned(buf);
-    ++field;
-  });
-  EXPECT_EQ(field, NavState<double>::kFields);
-  return out;
-}
-
-Increment<Batch> pack(const std::array<Increment<double>, L>& in) {
-  std::array<std::array<double, Increment<double>::kFields>, L> flat;
-  for (std::size_t i = 0; i < L; ++i) {
-    int j = 0;
-    auto copy = in[i];
-    copy.for_each_field([&](double& v) { flat[i][j++] = v; });
-  }
-  Increment<Batch> out;
-  int field = 0;
-  out.for_each_field([&](Batch& dst) {
-    alignas(64) double buf[L];
-    for (std::size_t i = 0; i < L; ++i)
-      buf[i] = flat[i][field];
-    dst = Batch::load_aligned(buf);
-    ++field;
-  });
-  return out;
-}
+using test::pack;
 
 /// Every field of lane i of a batch state.
 std::vector<double> lane_fields(const NavState<Batch>& s, std::size_t i) {
   std::vector<double> out;
   auto copy = s;
   copy.for_each_field([&](Batch& v) { out.push_back(lane_get(v, i)); });
-  return out;
-}
-std::vector<double> fields(const NavState<double>& s) {
-  std::vector<double> out;
-  auto copy = s;
-  copy.for_each_field([&](double& v) { out.push_back(v); });
   return out;
 }
 

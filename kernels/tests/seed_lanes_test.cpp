@@ -46,43 +46,7 @@ void step(NavState<T>& s, const Increment<T>& in) {
   SeedKernel::step<T>(s, std::span<const Increment<T>, 1>(&in, 1));
 }
 
-// Gathers per-lane scalars into one batch value.
-template <class Get>
-Batch gather(Get get) {
-  alignas(64) double buf[L];
-  for (std::size_t i = 0; i < L; ++i)
-    buf[i] = get(i);
-  return Batch::load_aligned(buf);
-}
-
-NavState<Batch> pack(const std::array<NavState<double>, L>& s) {
-  NavState<Batch> out;
-  int field = 0;
-  out.for_each_field([&](Batch& dst) {
-    alignas(64) double buf[L];
-    for (std::size_t i = 0; i < L; ++i) {
-      int j = 0;
-      auto copy = s[i];
-      copy.for_each_field([&](double& src) {
-        if (j++ == field)
-          buf[i] = src;
-      });
-    }
-    dst = Batch::load_aligned(buf);
-    ++field;
-  });
-  return out;
-}
-
-Increment<Batch> pack(const std::array<Increment<double>, L>& in) {
-  return {{gather([&](std::size_t i) { return in[i].dtheta.x; }),
-           gather([&](std::size_t i) { return in[i].dtheta.y; }),
-           gather([&](std::size_t i) { return in[i].dtheta.z; })},
-          {gather([&](std::size_t i) { return in[i].dvel.x; }),
-           gather([&](std::size_t i) { return in[i].dvel.y; }),
-           gather([&](std::size_t i) { return in[i].dvel.z; })},
-          gather([&](std::size_t i) { return in[i].dt; })};
-}
+using test::pack;
 
 Quat<double> lane_q(const NavState<Batch>& s, std::size_t i) {
   return {lane_get(s.q_bn.w, i), lane_get(s.q_bn.x, i), lane_get(s.q_bn.y, i), lane_get(s.q_bn.z, i)};
