@@ -153,7 +153,7 @@ void set_counters(benchmark::State& st, double vsteps_per_iter, const OpCounts& 
 /// One scalar vehicle through kEpochs updates, flattened like the batch engine's pack loop so that both
 /// instantiations of the kernel are compiled alike (only libm's sin/cos stay calls).
 template <class K>
-[[gnu::flatten]] void scalar_vehicle(NavState<double>& s, const Increment<double>* in) {
+STRAPBENCH_FLATTEN void scalar_vehicle(NavState<double>& s, const Increment<double>* in) {
   constexpr int S = K::kSamples;
   for (std::size_t e = 0; e < kEpochs; ++e)
     K::template step<double>(s, std::span<const Increment<double>, S>(in + e * S, S));

@@ -128,8 +128,8 @@ class VehicleBatch {
   /// every lane value through the stack (2-3x slower); flattened, the state lives in registers. A range
   /// rather than one pack per call, because the flattened body starts by materialising its constants
   /// (a few hundred cycles): paid once per range, not once per pack-step of an epoch-major step.
-  [[gnu::flatten]] void advance_packs(std::size_t first, std::size_t last, const IncrementBlock& in,
-                                      std::size_t first_epoch, std::size_t epochs) {
+  STRAPBENCH_FLATTEN void advance_packs(std::size_t first, std::size_t last, const IncrementBlock& in,
+                                        std::size_t first_epoch, std::size_t epochs) {
     const std::size_t pitch = in.sample_pitch();
     std::array<Increment<Batch>, kSamples> m;
     for (std::size_t p = first; p < last; ++p) {

@@ -14,6 +14,15 @@
 
 #include <xsimd/xsimd.hpp>
 
+/// Inline everything a hot loop calls (GCC's inliner otherwise leaves xsimd's sincos and the kernels'
+/// helpers as calls that pass every lane value through the stack). Dropped under AddressSanitizer, where a
+/// fully inlined, instrumented body per kernel costs minutes of compile time and tests nothing more.
+#if defined(__SANITIZE_ADDRESS__)
+#define STRAPBENCH_FLATTEN
+#else
+#define STRAPBENCH_FLATTEN [[gnu::flatten]]
+#endif
+
 namespace strapbench {
 
 /// The SIMD lane type used by the batch paths: 8 doubles with AVX-512, 4 with AVX2.
