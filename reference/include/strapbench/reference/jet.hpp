@@ -288,15 +288,22 @@ inline Jet<T, N> sqrt(const Jet<T, N>& a) {
   }
   return r;
 }
+/// Coefficient k of y where y' = g · a' (the chain rule on Taylor coefficients):
+/// y_k = (1/k) Σ_{j=1..k} j a_j g_{k−j}. It reads g only up to k − 1, so g may be y itself (exp) or be
+/// filled alongside y (tanh). Shared by exp, tanh, log1p, atan and atanh.
+template <class T, int N>
+inline T chain_coefficient(const Jet<T, N>& a, const Jet<T, N>& g, int k) {
+  T s = a.c[1] * g.c[k - 1];
+  for (int j = 2; j <= k; ++j)
+    s += a.c[j] * Real(j) * g.c[k - j];
+  return s * (1.0L / k);
+}
 template <class T, int N>
 inline Jet<T, N> exp(const Jet<T, N>& a) {
   Jet<T, N> e;
   e.c[0] = exp(a.c[0]);
   for (int k = 1; k <= N; ++k) {
-    T s = a.c[1] * e.c[k - 1];
-    for (int j = 2; j <= k; ++j)
-      s += a.c[j] * Real(j) * e.c[k - j];
-    e.c[k] = s * (1.0L / k);
+    e.c[k] = chain_coefficient(a, e, k);
   }
   return e;
 }
@@ -324,10 +331,7 @@ inline Jet<T, N> tanh(const Jet<T, N>& a) {
     g.c[0] = T(1) - y.c[0] * y.c[0];
   }
   for (int k = 1; k <= N; ++k) {
-    T s = a.c[1] * g.c[k - 1];
-    for (int j = 2; j <= k; ++j)
-      s += a.c[j] * Real(j) * g.c[k - j];
-    y.c[k] = s * (1.0L / k);
+    y.c[k] = chain_coefficient(a, g, k);
     T yy = y.c[0] * y.c[k];
     for (int j = 1; j <= k; ++j)
       yy += y.c[j] * y.c[k - j];
@@ -342,10 +346,7 @@ inline Jet<T, N> log1p(const Jet<T, N>& a) {
   Jet<T, N> y;
   y.c[0] = log1p(a.c[0]);
   for (int k = 1; k <= N; ++k) {
-    T s = a.c[1] * g.c[k - 1];
-    for (int j = 2; j <= k; ++j)
-      s += a.c[j] * Real(j) * g.c[k - j];
-    y.c[k] = s * (1.0L / k);
+    y.c[k] = chain_coefficient(a, g, k);
   }
   return y;
 }
@@ -356,10 +357,7 @@ inline Jet<T, N> atan(const Jet<T, N>& a) {
   Jet<T, N> y;
   y.c[0] = atan(a.c[0]);
   for (int k = 1; k <= N; ++k) {
-    T s = a.c[1] * g.c[k - 1];
-    for (int j = 2; j <= k; ++j)
-      s += a.c[j] * Real(j) * g.c[k - j];
-    y.c[k] = s * (1.0L / k);
+    y.c[k] = chain_coefficient(a, g, k);
   }
   return y;
 }
@@ -370,10 +368,7 @@ inline Jet<T, N> atanh(const Jet<T, N>& a) {
   Jet<T, N> y;
   y.c[0] = atanh(a.c[0]);
   for (int k = 1; k <= N; ++k) {
-    T s = a.c[1] * g.c[k - 1];
-    for (int j = 2; j <= k; ++j)
-      s += a.c[j] * Real(j) * g.c[k - j];
-    y.c[k] = s * (1.0L / k);
+    y.c[k] = chain_coefficient(a, g, k);
   }
   return y;
 }
