@@ -8,6 +8,10 @@
 #include <new>
 #include <vector>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include "strapbench/earth/wgs84.hpp"
 #include "strapbench/lane/lane.hpp"
 #include "strapbench/nav/increment.hpp"
@@ -20,7 +24,18 @@ inline constexpr std::size_t kPack = kLanes<Batch>;
 /// Every row of a structure of arrays starts on a cache line (and a whole AVX-512 register).
 inline constexpr std::size_t kAlignBytes = 64;
 
-/// std::allocator with 64-byte alignment, so that std::vector can hold the arrays (copy, move, RAII).
+/// Arrays this large are aligned to, and asked to live on, 2 MiB transparent huge pages: a pack's 37 state
+/// rows lie on 37 pages and the increments stream through a new 4 KiB page every half pack, so at
+/// N = 10^6 the page walks alone cost about a tenth of the step (bench/README.md).
+inline constexpr std::size_t kHugePageBytes = std::size_t(2) << 20;
+inline constexpr std::size_t kHugeArrayBytes = 2 * kHugePageBytes;
+
+inline std::size_t alignment_for(std::size_t bytes) {
+  return bytes >= kHugeArrayBytes ? kHugePageBytes : kAlignBytes;
+}
+
+/// std::allocator with 64-byte alignment (2 MiB and huge pages for large arrays), so that std::vector can
+/// hold the arrays (copy, move, RAII).
 template <class V>
 struct AlignedAllocator {
   using value_type = V;
@@ -28,9 +43,18 @@ struct AlignedAllocator {
   template <class U>
   AlignedAllocator(const AlignedAllocator<U>&) noexcept {}
   V* allocate(std::size_t n) {
-    return static_cast<V*>(::operator new (n * sizeof(V), std::align_val_t{kAlignBytes}));
+    const std::size_t bytes = n * sizeof(V);
+    void* p = ::operator new (bytes, std::align_val_t{alignment_for(bytes)});
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    // Advice only, before the first touch: where THP is off, or the call fails, pages stay 4 KiB.
+    if (bytes >= kHugeArrayBytes)
+      (void)::madvise(p, bytes, MADV_HUGEPAGE);
+#endif
+    return static_cast<V*>(p);
   }
-  void deallocate(V* p, std::size_t) noexcept { ::operator delete (p, std::align_val_t{kAlignBytes}); }
+  void deallocate(V* p, std::size_t n) noexcept {
+    ::operator delete (p, std::align_val_t{alignment_for(n * sizeof(V))});
+  }
   template <class U>
   bool operator==(const AlignedAllocator<U>&) const noexcept {
     return true;
@@ -55,12 +79,16 @@ inline std::size_t packs_for(std::size_t vehicles) {
   return (vehicles + kPack - 1) / kPack;
 }
 
-/// Row stride [doubles] for `vehicles` lanes: whole packs, and never a multiple of 4 KiB, so that the rows
-/// of one pack do not all fall into the same L1 set (22 rows against 12 ways would evict each other).
+/// Row stride [doubles] for `vehicles` lanes: whole packs and whole cache lines, and an odd number of lines,
+/// so that the rows of one pack fall into distinct L1 and L2 sets. With a stride of 4 KiB times anything,
+/// all 37 rows share one 12-way L1 set; N = 10^6 (8 MB rows, 512 B mod 4 KiB) packs them into 8 sets and
+/// the pack-ahead prefetches then evict the rows in use (measured: 0.6 of the N = 4096 rate).
 inline std::size_t row_stride(std::size_t vehicles) {
-  std::size_t stride = packs_for(vehicles) * kPack;
-  if (stride % 512 == 0)
-    stride += kPack;
+  constexpr std::size_t kLine = 64 / sizeof(double);
+  constexpr std::size_t kUnit = kPack > kLine ? kPack : kLine;
+  std::size_t stride = (packs_for(vehicles) * kPack + kUnit - 1) / kUnit * kUnit;
+  if ((stride / kLine) % 2 == 0)
+    stride += kUnit;
   return stride;
 }
 

@@ -131,19 +131,34 @@ class VehicleBatch {
   STRAPBENCH_FLATTEN void advance_packs(std::size_t first, std::size_t last, const IncrementBlock& in,
                                         std::size_t first_epoch, std::size_t epochs) {
     const std::size_t pitch = in.sample_pitch();
+    const std::size_t epoch_doubles = pitch * kSamples;
+    constexpr std::size_t kLine = 64 / sizeof(double);
+    // Increments are asked for this many epochs ahead: the out-of-order window holds less than one step,
+    // so a load issued by the step itself waits the whole memory latency.
+    constexpr std::size_t kAhead = 4;
+    const auto prefetch_epoch = [&](const double* at) {
+      for (std::size_t d = 0; d < epoch_doubles; d += kLine)
+        __builtin_prefetch(at + d, 0);
+    };
     std::array<Increment<Batch>, kSamples> m;
     for (std::size_t p = first; p < last; ++p) {
       double* base = states_.data() + p * kPack;
-      // The next pack's state rows are 23 lines on 23 different pages, too many streams for the hardware
+      // The next pack's state rows are 37 lines on 37 different pages, too many streams for the hardware
       // prefetchers at N = 10^6: asked for one pack ahead, they arrive while this pack computes.
-      if (p + 1 < last)
+      if (p + 1 < last) {
         for (int j = 0; j <= fields_; ++j)
           __builtin_prefetch(base + kPack + std::size_t(j) * stride_, 1);
+        const double* next = in.pack_samples(p + 1, first_epoch * kSamples);
+        for (std::size_t e = 0; e < std::min(epochs, kAhead); ++e)
+          prefetch_epoch(next + e * epoch_doubles);
+      }
       NavState<Batch> s;
       load_pack(s, base, stride_);
       Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
       const double* src = in.pack_samples(p, first_epoch * kSamples);
       for (std::size_t e = 0; e < epochs; ++e) {
+        if (e + kAhead < epochs)
+          prefetch_epoch(src + kAhead * epoch_doubles);
         for (int k = 0; k < kSamples; ++k, src += pitch)
           load_pack(m[k], src, kPack);
         K::template step<Batch>(s, std::span<const Increment<Batch>, kSamples>(m));
