@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -198,12 +199,15 @@ template <class K>
 void bm_batch_dynamic(benchmark::State& st, std::size_t n, int threads, int chunk, OpCounts ops) {
   VehicleBatch<K> b(initial_states(n), {.threads = threads});
   const IncrementBlock& in = block_for(n, K::kSamples);
-  const long np = long(b.packs());
+  // Work items are the engine's groups of packs (advance_packs steps kGroup packs side by side).
+  constexpr std::size_t G = VehicleBatch<K>::kGroup;
+  const std::size_t np = b.packs();
+  const long ng = long((np + G - 1) / G);
   for (auto _ : st) {
     for (std::size_t e = 0; e < kEpochs; ++e) {
 #pragma omp parallel for schedule(dynamic, chunk) num_threads(threads)
-      for (long p = 0; p < np; ++p)
-        b.advance_packs(std::size_t(p), std::size_t(p) + 1, in, e, 1);
+      for (long g = 0; g < ng; ++g)
+        b.advance_packs(std::size_t(g) * G, std::min(np, std::size_t(g + 1) * G), in, e, 1);
     }
     benchmark::ClobberMemory();
   }

@@ -12,6 +12,8 @@
 #include <string>
 #include <utility>
 
+#include "strapbench/lane/trig.hpp"
+
 namespace strapbench::bench {
 
 struct OpCounts {
@@ -19,15 +21,16 @@ struct OpCounts {
   std::int64_t sin = 0, cos = 0, sincos = 0, atan2 = 0, other_math = 0;
   std::int64_t cmp = 0, select = 0;
 
-  /// Flops in the usual sense: + − × ÷ √ one each, a fused multiply-add two. Transcendentals apart.
+  /// Flops in the usual sense: + − × ÷ √ one each, a fused multiply-add two. sin_cos is the kernels' own
+  /// polynomial, so its flops are included (sincos counts its calls); other transcendentals are apart.
   std::int64_t flops() const { return add + mul + div + sqrt + 2 * fma; }
   std::int64_t transcendentals() const { return sin + cos + sincos + atan2 + other_math; }
   std::string summary() const {
     return std::to_string(flops()) + " flops (" + std::to_string(add) + " add, " + std::to_string(mul) +
            " mul, " + std::to_string(div) + " div, " + std::to_string(sqrt) + " sqrt, " +
-           std::to_string(fma) + " fma) + " + std::to_string(sincos) + " sincos, " + std::to_string(sin) +
-           " sin, " + std::to_string(cos) + " cos, " + std::to_string(atan2) + " atan2, " +
-           std::to_string(other_math) + " other; " + std::to_string(select) + " select, " +
+           std::to_string(fma) + " fma; " + std::to_string(sincos) + " sin_cos in them) + " +
+           std::to_string(sin) + " sin, " + std::to_string(cos) + " cos, " + std::to_string(atan2) +
+           " atan2, " + std::to_string(other_math) + " other; " + std::to_string(select) + " select, " +
            std::to_string(cmp) + " cmp";
   }
   bool operator==(const OpCounts&) const = default;
@@ -68,11 +71,13 @@ class Counted {
   friend Counted fma(Counted a, Counted b, Counted c) {
     return ++g_ops.fma, Counted(std::fma(a.v, b.v, c.v));
   }
+  friend Counted mul_add(Counted a, Counted b, Counted c) { return fma(a, b, c); }
   friend Counted sin(Counted a) { return ++g_ops.sin, Counted(std::sin(a.v)); }
   friend Counted cos(Counted a) { return ++g_ops.cos, Counted(std::cos(a.v)); }
-  friend std::pair<Counted, Counted> sincos(Counted a) {
+  // The kernels' own polynomial sin_cos, so that its arithmetic is counted in the flops like the rest.
+  friend std::pair<Counted, Counted> sin_cos(Counted a) {
     ++g_ops.sincos;
-    return {Counted(std::sin(a.v)), Counted(std::cos(a.v))};
+    return sin_cos_lanes(a);
   }
   friend Counted atan2(Counted y, Counted x) { return ++g_ops.atan2, Counted(std::atan2(y.v, x.v)); }
   friend Counted tan(Counted a) { return ++g_ops.other_math, Counted(std::tan(a.v)); }

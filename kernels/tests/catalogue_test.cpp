@@ -181,8 +181,8 @@ TEST(Catalogue, ACorruptLaneDisturbsNoNeighbourInAnyEntry) {
     for (std::size_t i = 0; i < L; ++i) {
       if (i == 2 || i == 3)
         continue;
-      // Bit for bit: lane.hpp's sincos keeps xsimd's whole-pack choice of argument reduction from reaching
-      // ordinary lanes, and the step is one copy of machine code (see step above).
+      // Bit for bit: every lane of trig.hpp's sin_cos is its own arithmetic (no whole-pack choice of
+      // argument reduction), and the step is one copy of machine code (see step above).
       const auto d = lane_fields(dirty, i), c = lane_fields(clean, i);
       for (std::size_t f = 0; f < d.size(); ++f)
         EXPECT_EQ(d[f], c[f]) << K::kInfo.name << " lane " << i << " field " << f;

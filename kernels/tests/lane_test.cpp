@@ -44,9 +44,9 @@ TEST(SmallAngle, BatchLanesAreIndependent) {
       EXPECT_TRUE(std::isnan(lane_get(s, i)));
       continue;
     }
-    // xsimd's sin/cos and libm's may differ in the last bit: two ulps of 1.
-    EXPECT_NEAR(lane_get(s, i), s1, 2.3e-16);
-    EXPECT_NEAR(lane_get(c, i), c1, 2.3e-16);
+    // One sin_cos for both instantiations: the lanes are the scalar results exactly.
+    EXPECT_EQ(lane_get(s, i), s1) << i;
+    EXPECT_EQ(lane_get(c, i), c1) << i;
   }
 }
 
@@ -71,36 +71,6 @@ TEST(Quat, RotvecMatchesDcmAndRotate) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(R(r, c), C(r, c), 1e-15);
-}
-
-}  // namespace
-}  // namespace strapbench
-
-namespace strapbench {
-namespace {
-
-// Each lane's sin and cos must be what that value gives alone, bit for bit, whatever the other lanes hold.
-// xsimd picks its argument reduction from the largest lane (NaN counts as largest); this checks that the
-// reductions it may pick agree to the bit on every angle a navigation kernel takes the sine of (|x| ≤ 20π),
-// so that a NaN, Inf or huge neighbour cannot move an ordinary lane.
-TEST(LaneIsolation, SincosOfOneLaneIgnoresItsNeighbours) {
-  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
-  const double pool[] = {0.0,  1e-300, 0.3, 0.785398, 1.0,   1.6, 3.0,  -2.5,
-                         10.0, 60.0,   1e3, 1e7,      1e300, inf, -inf, nan};
-  constexpr std::size_t n = sizeof(pool) / sizeof(pool[0]);
-  for (std::size_t shift = 0; shift < n; ++shift) {
-    alignas(64) double in[kLanes<Batch>];
-    for (std::size_t i = 0; i < kLanes<Batch>; ++i)
-      in[i] = pool[(shift + 3 * i) % n];
-    const auto [s, c] = sincos(Batch::load_aligned(in));
-    for (std::size_t i = 0; i < kLanes<Batch>; ++i) {
-      if (!(std::abs(in[i]) <= 20.0 * M_PI))
-        continue;                                  // beyond 20π only within 1 ulp is promised
-      const auto [s1, c1] = sincos(Batch(in[i]));  // the same value in every lane
-      EXPECT_EQ(lane_get(s, i), lane_get(s1, 0)) << in[i] << " shift " << shift;
-      EXPECT_EQ(lane_get(c, i), lane_get(c1, 0)) << in[i] << " shift " << shift;
-    }
-  }
 }
 
 }  // namespace

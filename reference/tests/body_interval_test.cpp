@@ -52,8 +52,9 @@ TEST(ReferenceBodyInterval, ExactAttitudeAndVelocityChangeMatchAFineIntegrationO
       const double e_dv = norm(bi.dvel_b0 - ref.dv) / norm(ref.dv);
       EXPECT_LT(e_phi, 1e-14) << M::kName << " t=" << t;
       EXPECT_LT(e_dv, 1e-14) << M::kName << " t=" << t;
-      // ϕ is q's rotation vector (quat_from_rotvec runs in double: 1e-16)
-      EXPECT_LT(norm(quat_from_rotvec(bi.phi).vec() - bi.q_b1b0.vec()), 2e-16);
+      // ϕ is q's rotation vector (checked in double, the precision quat_from_rotvec is written for: 1e-16)
+      EXPECT_LT(norm(quat_from_rotvec(test::to_double(bi.phi)).vec() - test::to_double(bi.q_b1b0.vec())),
+                2e-16);
       worst_phi = std::max(worst_phi, e_phi);
       worst_dv = std::max(worst_dv, e_dv);
     }

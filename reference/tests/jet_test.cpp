@@ -78,7 +78,7 @@ TEST(ReferenceJet, ReducedSinCosIsAccurateForLargeArguments) {
   std::uniform_real_distribution<long double> u(-1e6L, 1e6L);
   for (int i = 0; i < 2000; ++i) {
     const Real x = u(rng);
-    const auto [s, c] = sincos(x);
+    const auto [s, c] = sin_cos(x);
     EXPECT_NEAR(double(s), double(sinl(x)), 3e-16);
     EXPECT_NEAR(double(c), double(cosl(x)), 3e-16);
   }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "strapbench/lane/mat3.hpp"
+#include "strapbench/lane/trig.hpp"
 
 namespace strapbench::dcm {
 

@@ -7,11 +7,12 @@
 
 namespace strapbench::rotvec {
 
-/// sin/cos (series below x² = 1e-4, exact to rounding there): no error.
+/// The coefficients' full Taylor series (to (x/2)^32, quat_from_rotvec_series): exact to rounding for
+/// |ϕ| ≤ 2π, i.e. for any update an IMU can deliver; no error.
 struct Exact {
   template <class T>
   static Quat<T> quat(const Vec3<T>& phi) {
-    return quat_from_rotvec(phi);
+    return quat_from_rotvec_series(phi);
   }
 };
 

@@ -3,6 +3,7 @@
 // values that way (NavState, Increment, and whatever fields they grow) is stored without edits here.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdlib>
 #include <new>
@@ -118,11 +119,15 @@ inline void store_lane(S s, double* base, std::size_t stride) {
 /// Zero for a finite state, NaN once any of its values is NaN or ±Inf: added into a sticky per-lane word
 /// after every step, it records non-finite vehicles without a branch or a mask extraction. (A sum of
 /// finite values overflows only beyond 1e307, where the state is meaningless anyway.)
+/// Summed into 8 partial sums, not one: a serial chain of 37 adds after the last state value would hold
+/// retirement for ~110 cycles every step while the next step fills the reorder buffer.
 template <class S>
 inline Batch nonfinite_probe(S& s) {
-  Batch sum(0.0);
-  s.for_each_field([&](Batch& v) { sum += v; });
-  return sum * Batch(0.0);
+  std::array<Batch, 8> acc;
+  acc.fill(Batch(0.0));
+  std::size_t i = 0;
+  s.for_each_field([&](Batch& v) { acc[i++ % acc.size()] += v; });
+  return (((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]))) * Batch(0.0);
 }
 
 /// What padding lanes (and increments never set) hold: a vehicle resting at the equator, body axes on NED,

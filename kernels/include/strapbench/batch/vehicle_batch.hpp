@@ -122,12 +122,19 @@ class VehicleBatch {
     return c;
   }
 
-  /// Advances packs [first, last) through `epochs` updates from epoch `first_epoch` on, one pack at a time
-  /// (each pack's state stays in registers over its epochs). This is what each thread runs on its share.
-  /// Flattened: GCC's inliner otherwise leaves the kernel's helpers (and xsimd's sincos) as calls that pass
-  /// every lane value through the stack (2-3x slower); flattened, the state lives in registers. A range
-  /// rather than one pack per call, because the flattened body starts by materialising its constants
-  /// (a few hundred cycles): paid once per range, not once per pack-step of an epoch-major step.
+  /// Packs stepped side by side, as one group: the step is one long dependency chain (and, with the
+  /// branch-free sin_cos, one basic block), so two independent chains give the out-of-order core the
+  /// parallelism one lacks. Measured on Zen 5 (seed, vehicle-major, N = 4096): 2 packs +14% over 1; 4 no
+  /// more.
+  static constexpr std::size_t kGroup = 2;
+
+  /// Advances packs [first, last) through `epochs` updates from epoch `first_epoch` on, kGroup packs at a
+  /// time (their states stay in registers over the epochs). This is what each thread runs on its share.
+  /// A group past `last` repeats its first pack in the empty slot and does not store it: a pack's
+  /// arithmetic never depends on its slot or its partner, so results do not depend on the partition.
+  /// Flattened: GCC's inliner otherwise leaves the kernel's helpers as calls that pass every lane value
+  /// through the stack (2-3x slower). A range rather than one group per call, because the flattened body
+  /// starts by materialising its constants (a few hundred cycles): paid once per range.
   STRAPBENCH_FLATTEN void advance_packs(std::size_t first, std::size_t last, const IncrementBlock& in,
                                         std::size_t first_epoch, std::size_t epochs) {
     const std::size_t pitch = in.sample_pitch();
@@ -140,32 +147,47 @@ class VehicleBatch {
       for (std::size_t d = 0; d < epoch_doubles; d += kLine)
         __builtin_prefetch(at + d, 0);
     };
-    std::array<Increment<Batch>, kSamples> m;
-    for (std::size_t p = first; p < last; ++p) {
-      double* base = states_.data() + p * kPack;
-      // The next pack's state rows are 37 lines on 37 different pages, too many streams for the hardware
-      // prefetchers at N = 10^6: asked for one pack ahead, they arrive while this pack computes.
-      if (p + 1 < last) {
-        for (int j = 0; j <= fields_; ++j)
-          __builtin_prefetch(base + kPack + std::size_t(j) * stride_, 1);
-        const double* next = in.pack_samples(p + 1, first_epoch * kSamples);
-        for (std::size_t e = 0; e < std::min(epochs, kAhead); ++e)
-          prefetch_epoch(next + e * epoch_doubles);
+    // The next group's state rows are 37 lines per pack on 37 different pages, too many streams for the
+    // hardware prefetchers at N = 10^6: asked for one group ahead, they arrive while this group computes.
+    const auto prefetch_pack = [&](std::size_t p) {
+      const double* base = states_.data() + p * kPack;
+      for (int j = 0; j <= fields_; ++j)
+        __builtin_prefetch(base + std::size_t(j) * stride_, 1);
+      const double* next = in.pack_samples(p, first_epoch * kSamples);
+      for (std::size_t e = 0; e < std::min(epochs, kAhead); ++e)
+        prefetch_epoch(next + e * epoch_doubles);
+    };
+    std::array<std::array<Increment<Batch>, kSamples>, kGroup> m;
+    std::array<NavState<Batch>, kGroup> s;
+    std::array<Batch, kGroup> bad;
+    std::array<const double*, kGroup> src;
+    for (std::size_t p = first; p < last; p += kGroup) {
+      const std::size_t used = std::min(kGroup, last - p);
+      for (std::size_t q = p + kGroup; q < std::min(last, p + 2 * kGroup); ++q)
+        prefetch_pack(q);
+      for (std::size_t g = 0; g < kGroup; ++g) {
+        const double* base = states_.data() + (g < used ? p + g : p) * kPack;
+        load_pack(s[g], base, stride_);
+        bad[g] = Batch::load_aligned(base + std::size_t(fields_) * stride_);
+        src[g] = in.pack_samples(g < used ? p + g : p, first_epoch * kSamples);
       }
-      NavState<Batch> s;
-      load_pack(s, base, stride_);
-      Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
-      const double* src = in.pack_samples(p, first_epoch * kSamples);
       for (std::size_t e = 0; e < epochs; ++e) {
-        if (e + kAhead < epochs)
-          prefetch_epoch(src + kAhead * epoch_doubles);
-        for (int k = 0; k < kSamples; ++k, src += pitch)
-          load_pack(m[k], src, kPack);
-        K::template step<Batch>(s, std::span<const Increment<Batch>, kSamples>(m));
-        bad += nonfinite_probe(s);
+        for (std::size_t g = 0; g < kGroup; ++g) {
+          if (e + kAhead < epochs)
+            prefetch_epoch(src[g] + kAhead * epoch_doubles);
+          for (int k = 0; k < kSamples; ++k, src[g] += pitch)
+            load_pack(m[g][k], src[g], kPack);
+        }
+        for (std::size_t g = 0; g < kGroup; ++g) {
+          K::template step<Batch>(s[g], std::span<const Increment<Batch>, kSamples>(m[g]));
+          bad[g] += nonfinite_probe(s[g]);
+        }
       }
-      store_pack(s, base, stride_);
-      bad.store_aligned(base + std::size_t(fields_) * stride_);
+      for (std::size_t g = 0; g < used; ++g) {
+        double* base = states_.data() + (p + g) * kPack;
+        store_pack(s[g], base, stride_);
+        bad[g].store_aligned(base + std::size_t(fields_) * stride_);
+      }
     }
   }
 
@@ -206,7 +228,9 @@ class VehicleBatch {
 #else
       const std::size_t t = 0, nt = 1;
 #endif
-      advance_packs(np * t / nt, np * (t + 1) / nt, in, first_epoch, epochs);
+      const std::size_t groups = (np + kGroup - 1) / kGroup;  // ranges of whole groups: no idle slots
+      advance_packs(std::min(np, groups * t / nt * kGroup), std::min(np, groups * (t + 1) / nt * kGroup), in,
+                    first_epoch, epochs);
     }
   }
 

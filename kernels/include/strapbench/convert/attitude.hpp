@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "strapbench/lane/quat.hpp"
+#include "strapbench/lane/trig.hpp"
 
 namespace strapbench {
 
@@ -15,9 +16,9 @@ struct Euler {
 
 template <class T>
 inline Quat<T> quat_from_euler(const Euler<T>& e) {
-  const auto [sr, cr] = sincos(T(0.5) * e.roll);
-  const auto [sp, cp] = sincos(T(0.5) * e.pitch);
-  const auto [sy, cy] = sincos(T(0.5) * e.yaw);
+  const auto [sr, cr] = sin_cos(T(0.5) * e.roll);
+  const auto [sp, cp] = sin_cos(T(0.5) * e.pitch);
+  const auto [sy, cy] = sin_cos(T(0.5) * e.yaw);
   return {cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
           cr * cp * sy - sr * sp * cy};
 }

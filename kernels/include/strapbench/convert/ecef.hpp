@@ -4,13 +4,14 @@
 #include <cmath>
 
 #include "strapbench/earth/wgs84.hpp"
+#include "strapbench/lane/trig.hpp"
 
 namespace strapbench {
 
 template <class T>
 inline Vec3<T> ecef_from_geodetic(const T& lat, const T& lon, const T& h) {
-  const auto [sl, cl] = sincos(lat);
-  const auto [so, co] = sincos(lon);
+  const auto [sl, cl] = sin_cos(lat);
+  const auto [so, co] = sin_cos(lon);
   const T R_N = wgs84::radii_from_sin(sl).R_N;
   return {(R_N + h) * cl * co, (R_N + h) * cl * so, (R_N * T(1.0 - wgs84::kE2) + h) * sl};
 }
@@ -32,7 +33,7 @@ inline void geodetic_from_ecef(const Vec3<T>& r_e, T& lat, T& lon, T& h) {
     const T R_N = wgs84::radii_from_sin(s).R_N;
     lat = atan2(r_e.z + T(wgs84::kE2) * R_N * s, p);
   }
-  const auto [s, c] = sincos(lat);
+  const auto [s, c] = sin_cos(lat);
   h = p * c + r_e.z * s - T(wgs84::kA) * sqrt(T(1.0) - T(wgs84::kE2) * s * s);
 }
 

@@ -12,14 +12,15 @@
 #include <utility>
 
 #include "strapbench/lane/quat.hpp"
+#include "strapbench/lane/trig.hpp"
 
 namespace strapbench {
 
 /// q_ne of NED (α = 0) at (lat, lon).
 template <class T>
 inline Quat<T> quat_ne_from_geodetic(const T& lat, const T& lon) {
-  const auto [sb, cb] = sincos(T(0.5) * lat + T(0.25 * std::numbers::pi));
-  const auto [sl, cl] = sincos(T(0.5) * lon);
+  const auto [sb, cb] = sin_cos(T(0.5) * lat + T(0.25 * std::numbers::pi));
+  const auto [sl, cl] = sin_cos(T(0.5) * lon);
   return {cb * cl, sb * sl, -sb * cl, cb * sl};
 }
 

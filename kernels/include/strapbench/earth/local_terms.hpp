@@ -3,6 +3,7 @@
 #pragma once
 
 #include "strapbench/earth/wgs84.hpp"
+#include "strapbench/lane/trig.hpp"
 
 namespace strapbench {
 
@@ -19,7 +20,7 @@ struct LocalEarth {
 
 template <class T>
 inline LocalEarth<T> local_earth(const T& lat, const T& h, const Vec3<T>& v_n) {
-  const auto [s, c] = sincos(lat);
+  const auto [s, c] = sin_cos(lat);
   const auto r = wgs84::radii_from_sin(s);
   return {s, c, r, wgs84::w_ie_n(s, c), wgs84::w_en_n(v_n, s, c, h, r), wgs84::gravity_from_sin(s, h)};
 }

@@ -70,11 +70,15 @@ inline Vec3<T> w_ie_n(const T& sin_lat, const T& cos_lat) {
 }
 
 /// ω_en^n = (v_E/(R_N+h), −v_N/(R_M+h), −v_E tan φ/(R_N+h))  (NOTES.md, "Earth rates").
-/// tan φ is formed as sin φ / cos φ: it is singular at the poles, as the notes' formula is.
+/// The three quotients share one division (a SIMD divide costs several FMAs): with a = R_N + h,
+/// b = R_M + h and d = 1 / (a b cos φ), 1/a = d b cos φ, 1/b = d a cos φ and tan φ / a = d b sin φ.
+/// Singular at the poles through tan φ, as the notes' formula is.
 template <class T>
 inline Vec3<T> w_en_n(const Vec3<T>& v_n, const T& sin_lat, const T& cos_lat, const T& h, const Radii<T>& r) {
-  const T inv_N = T(1.0) / (r.R_N + h);
-  return {v_n.y * inv_N, -v_n.x / (r.R_M + h), -v_n.y * sin_lat / cos_lat * inv_N};
+  const T a = r.R_N + h, b = r.R_M + h;
+  const T d = T(1.0) / (a * b * cos_lat);
+  const T db = d * b;
+  return {v_n.y * (db * cos_lat), -v_n.x * (d * a * cos_lat), -v_n.y * (db * sin_lat)};
 }
 
 }  // namespace strapbench::wgs84

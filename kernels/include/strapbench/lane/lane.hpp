@@ -46,11 +46,33 @@ inline double select(bool cond, double a, double b) {
 }
 using xsimd::select;
 
-// --- sincos: one call for both, so that the batch path never falls back to scalar sin/cos. ---
-inline std::pair<double, double> sincos(double x) {
-  return {std::sin(x), std::cos(x)};
+// --- mul_add: a·b + c rounded once, in every lane type. Not xsimd::fma: xsimd 8's AVX-512 batches inherit
+// its generic x·y + z, which is fused only if the compiler contracts it (GCC's default in GNU mode, not
+// under -std=c++20 or -ffp-contract=off). Code whose accuracy rests on the single rounding (sin_cos's
+// argument reduction) or whose lanes must equal the scalar result bit for bit calls this. ---
+inline double mul_add(double a, double b, double c) {
+  return std::fma(a, b, c);
 }
-using xsimd::sincos;
+template <class A>
+inline xsimd::batch<double, A> mul_add(const xsimd::batch<double, A>& a, const xsimd::batch<double, A>& b,
+                                       const xsimd::batch<double, A>& c) {
+#if XSIMD_WITH_AVX512F
+  if constexpr (std::is_base_of_v<xsimd::avx512f, A>)
+    return _mm512_fmadd_pd(a, b, c);
+  else
+#endif
+    return xsimd::fma(a, b, c);  // FMA3 architectures have xsimd's fused kernel
+}
+
+// --- all_lanes: is a lane mask true in every lane (for a uniform fast path whose result is the same bits).
+// ---
+inline bool all_lanes(bool m) {
+  return m;
+}
+template <class A>
+inline bool all_lanes(const xsimd::batch_bool<double, A>& m) {
+  return xsimd::all(m);
+}
 
 // --- extraction of one lane (tests, I/O); the scalar overload makes generic code uniform. ---
 inline double lane_get(double x, std::size_t /*lane*/) {
@@ -70,40 +92,6 @@ inline bool lane_isfinite(double x) {
 template <class A>
 inline auto lane_isfinite(const xsimd::batch<double, A>& x) {
   return xsimd::isfinite(x);
-}
-
-/// Below this squared angle [rad²] the series replace the closed forms. At x² = 1e-4 the first dropped
-/// term of every series below is < 1e-19 relative, well under one ulp, and the closed forms are still
-/// accurate there, so the switch is seamless to rounding.
-inline constexpr double kSmallAngleSq = 1e-4;
-
-/// sin(x/2)/x and cos(x/2) from x² — the coefficients of the quaternion of a rotation vector of norm x.
-/// Exact (to rounding) at x = 0, never NaN. Taylor: 1/2 − x²/48 + x⁴/3840 − x⁶/645120.
-template <class T>
-inline std::pair<T, T> half_sinc_cos(const T& x2) {
-  using std::sqrt;
-  const auto small = x2 < T(kSmallAngleSq);
-  const T x = sqrt(select(small, T(1.0), x2));
-  const auto [s, c] = sincos(T(0.5) * x);
-  const T series_s = T(0.5) + x2 * (T(-1.0 / 48.0) + x2 * (T(1.0 / 3840.0) + x2 * T(-1.0 / 645120.0)));
-  const T series_c = T(1.0) + x2 * (T(-1.0 / 8.0) + x2 * (T(1.0 / 384.0) + x2 * T(-1.0 / 46080.0)));
-  return {select(small, series_s, s / x), select(small, series_c, c)};
-}
-
-/// sin(x)/x and (1 − cos x)/x² from x² — the Rodrigues coefficients of exp([ϕ×]).
-/// (1 − cos x) is formed as 2 sin²(x/2) to avoid cancellation. Exact at x = 0, never NaN.
-template <class T>
-inline std::pair<T, T> sinc_cosc(const T& x2) {
-  using std::sqrt;
-  const auto small = x2 < T(kSmallAngleSq);
-  const T x2_safe = select(small, T(1.0), x2);
-  const T x = sqrt(x2_safe);
-  const auto [sh, ch] = sincos(T(0.5) * x);
-  const T sinc = T(2.0) * sh * ch / x;
-  const T cosc = T(2.0) * sh * sh / x2_safe;
-  const T series_a = T(1.0) + x2 * (T(-1.0 / 6.0) + x2 * (T(1.0 / 120.0) + x2 * T(-1.0 / 5040.0)));
-  const T series_b = T(0.5) + x2 * (T(-1.0 / 24.0) + x2 * (T(1.0 / 720.0) + x2 * T(-1.0 / 40320.0)));
-  return {select(small, series_a, sinc), select(small, series_b, cosc)};
 }
 
 }  // namespace strapbench

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "strapbench/lane/mat3.hpp"
+#include "strapbench/lane/trig.hpp"
 
 namespace strapbench {
 
@@ -41,6 +42,13 @@ inline Quat<T> normalized(const Quat<T>& q) {
 template <class T>
 inline Quat<T> quat_from_rotvec(const Vec3<T>& phi) {
   const auto [s, c] = half_sinc_cos(norm2(phi));
+  return {c, s * phi.x, s * phi.y, s * phi.z};
+}
+/// The same from the Taylor series of its coefficients (half_sinc_cos_series): for one update's rotation
+/// vector, |ϕ| ≤ 2π, where it is exact to rounding and costs no square root, division or sin_cos.
+template <class T>
+inline Quat<T> quat_from_rotvec_series(const Vec3<T>& phi) {
+  const auto [s, c] = half_sinc_cos_series(norm2(phi));
   return {c, s * phi.x, s * phi.y, s * phi.z};
 }
 /// The DCM of a unit quaternion: C_ab from q_ab (v_b = C_ab v_a).

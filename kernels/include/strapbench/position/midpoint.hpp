@@ -2,6 +2,7 @@
 #pragma once
 
 #include "strapbench/earth/local_terms.hpp"
+#include "strapbench/lane/trig.hpp"
 #include "strapbench/nav/state.hpp"
 
 namespace strapbench::position {
@@ -18,14 +19,16 @@ struct Geodetic {
 template <class T>
 inline Geodetic<T> midpoint(const Geodetic<T>& p, const Vec3<T>& v_prev, const Vec3<T>& v_new, const T& dt,
                             const T& R_M_mid) {
+  using std::sqrt;
   const Vec3<T> v_bar = T(0.5) * (v_prev + v_new);
   const T h = p.h - v_bar.z * dt;
   const T h_bar = T(0.5) * (h + p.h);
   const T lat = p.lat + v_bar.x * dt / (R_M_mid + h_bar);
   const T lat_bar = T(0.5) * (lat + p.lat);
-  const auto [s, c] = sincos(lat_bar);
-  const T R_N = wgs84::radii_from_sin(s).R_N;
-  const T lon = p.lon + v_bar.y * dt / ((R_N + h_bar) * c);
+  const auto [s, c] = sin_cos(lat_bar);
+  // (R_N + h̄) cos φ̄ = (a + h̄ w) cos φ̄ / w with w = √(1 − e² sin²φ̄), R_N = a / w: one division, not two.
+  const T w = sqrt(T(1.0) - T(wgs84::kE2) * s * s);
+  const T lon = p.lon + v_bar.y * dt * w / ((T(wgs84::kA) + h_bar * w) * c);
   return {lat, lon, h};
 }
 

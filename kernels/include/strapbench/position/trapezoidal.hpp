@@ -6,6 +6,7 @@
 // Second order in Δt; one sincos and two square roots more than rectangular. At a pole 1/cos φ is infinite.
 #pragma once
 
+#include "strapbench/lane/trig.hpp"
 #include "strapbench/position/midpoint.hpp"
 
 namespace strapbench::position {
@@ -21,7 +22,7 @@ struct Trapezoidal {
     const T lat_pred = s.lat + rate_lat0 * dt;
     const T R_M1 = wgs84::radii_from_sin(T(sin(lat_pred))).R_M;
     const T lat = s.lat + T(0.5) * (rate_lat0 + v_new.x / (R_M1 + h)) * dt;
-    const auto [sl, cl] = sincos(lat);
+    const auto [sl, cl] = sin_cos(lat);
     const T R_N1 = wgs84::radii_from_sin(sl).R_N;
     const T lon =
         s.lon +

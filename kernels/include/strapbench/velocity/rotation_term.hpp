@@ -2,6 +2,7 @@
 // (Δθ, Δv the sums of its samples). Savage, JGCD 21(2), 1998, Part 2.
 #pragma once
 
+#include "strapbench/lane/trig.hpp"
 #include "strapbench/lane/vec3.hpp"
 
 namespace strapbench::rotation {

@@ -11,7 +11,7 @@ namespace strapbench::reference {
 /// Rotation by `angle` about a coordinate axis (0 x, 1 y, 2 z), as the q_ab that maps a into b.
 template <class S>
 inline Quat<S> axis_quat(int axis, const S& angle) {
-  const auto [s, c] = sincos(S(0.5) * angle);
+  const auto [s, c] = sin_cos(S(0.5) * angle);
   return {c, axis == 0 ? s : S(0), axis == 1 ? s : S(0), axis == 2 ? s : S(0)};
 }
 

@@ -31,7 +31,7 @@ inline constexpr Real kTwoPiLo = 3.39137106414756e-31L;
 
 /// sin and cos with the argument reduced to [−π, π] in long double; finished in double with the residual
 /// r − (double)r as a first-order correction (its square is below 1e-32).
-inline std::pair<Real, Real> sincos(Real x) {
+inline std::pair<Real, Real> sin_cos(Real x) {
   Real r = x;
   if (!(x >= -kPi && x <= kPi)) {
     // Round to nearest by truncation of ±0.5 offsets: nearbyintl saves and restores the FP environment and
@@ -46,10 +46,10 @@ inline std::pair<Real, Real> sincos(Real x) {
   return {s + c * rl, c - s * rl};
 }
 inline Real sin(Real x) {
-  return sincos(x).first;
+  return sin_cos(x).first;
 }
 inline Real cos(Real x) {
-  return sincos(x).second;
+  return sin_cos(x).second;
 }
 inline Real sqrt(Real x) {
   return std::sqrt(x);
@@ -250,9 +250,9 @@ inline bool operator<(const Jet<T, N>& a, const Jet<T, N>& b) {
 //     y_k = (1/k) Σ_{j=1..k} j a_j g_{k−j}, with g either independent of y or needing only y_0..y_{k−1}. ---
 
 template <class T, int N>
-inline std::pair<Jet<T, N>, Jet<T, N>> sincos(const Jet<T, N>& a) {
+inline std::pair<Jet<T, N>, Jet<T, N>> sin_cos(const Jet<T, N>& a) {
   Jet<T, N> s, c;
-  auto [s0, c0] = sincos(a.c[0]);
+  auto [s0, c0] = sin_cos(a.c[0]);
   s.c[0] = s0;
   c.c[0] = c0;
   for (int k = 1; k <= N; ++k) {
@@ -269,11 +269,11 @@ inline std::pair<Jet<T, N>, Jet<T, N>> sincos(const Jet<T, N>& a) {
 }
 template <class T, int N>
 inline Jet<T, N> sin(const Jet<T, N>& a) {
-  return sincos(a).first;
+  return sin_cos(a).first;
 }
 template <class T, int N>
 inline Jet<T, N> cos(const Jet<T, N>& a) {
-  return sincos(a).second;
+  return sin_cos(a).second;
 }
 template <class T, int N>
 inline Jet<T, N> sqrt(const Jet<T, N>& a) {

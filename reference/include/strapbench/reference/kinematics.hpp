@@ -31,7 +31,7 @@ struct EarthAt {
   Real gravity;
 };
 inline EarthAt earth_at(Real lat, Real h, const Vec3<Real>& v_n) {
-  const auto [s, c] = sincos(lat);
+  const auto [s, c] = sin_cos(lat);
   const auto r = wgs84::radii_from_sin(s);
   return {wgs84::w_ie_n(s, c), wgs84::w_en_n(v_n, s, c, h, r), wgs84::gravity_from_sin(s, h)};
 }
@@ -40,7 +40,7 @@ template <class M>
 Kinematics kinematics(const M& motion, Real t) {
   using J = Jet<Real, 2>;  // position needs its second derivative, attitude its first
   const Pose<J> p = motion.pose(J::variable(t));
-  const auto [sl, cl] = sincos(p.lat);
+  const auto [sl, cl] = sin_cos(p.lat);
   const auto r = wgs84::radii_from_sin(sl);
   // v^n as jets: value and first derivative valid (shift_derivative drops the top coefficient).
   const J v_N = (r.R_M + p.h) * shift_derivative(p.lat);

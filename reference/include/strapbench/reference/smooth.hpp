@@ -50,7 +50,7 @@ struct LocalOrigin {
   Real k_north, k_east;  ///< [rad/m]
 
   LocalOrigin(double lat, double lon, double h) : lat0(lat), lon0(lon), h0(h) {
-    const auto [s, c] = sincos(Real(lat));
+    const auto [s, c] = sin_cos(Real(lat));
     const auto r = wgs84::radii_from_sin(s);
     k_north = 1 / (r.R_M + h0);
     k_east = 1 / ((r.R_N + h0) * c);

@@ -34,12 +34,12 @@ struct Coning {
         yaw(p.get("yaw")),
         alpha(p.get("alpha")),
         omega(p.get("omega")) {
-    std::tie(sa, ca) = sincos(0.5L * alpha);
+    std::tie(sa, ca) = sin_cos(0.5L * alpha);
   }
 
   template <class S>
   Quat<S> q_cone(const S& t) const {
-    const auto [s, c] = sincos(omega * t);
+    const auto [s, c] = sin_cos(omega * t);
     return {S(ca), sa * c, sa * s, S(0)};
   }
   template <class S>

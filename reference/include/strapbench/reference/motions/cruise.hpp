@@ -27,9 +27,9 @@ struct Cruise {
   explicit Cruise(const ParamValues& p)
       : lat0(p.get("lat")), lon0(p.get("lon")), h0(p.get("h")), course(p.get("course")) {
     const Real speed = p.get("speed");
-    const auto [s, c] = sincos(Real(lat0));
+    const auto [s, c] = sin_cos(Real(lat0));
     const auto r = wgs84::radii_from_sin(s);
-    auto [sc, cc] = sincos(Real(course));
+    auto [sc, cc] = sin_cos(Real(course));
     due_east_west = std::abs(static_cast<double>(cc)) < 1e-12;  // cos(90°) rounds to 6e-17, not 0
     if (due_east_west)
       cc = 0;

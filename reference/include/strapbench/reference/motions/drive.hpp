@@ -57,7 +57,7 @@ struct Drive {
   /// The road at distance u: (north, east, up) [m] from the origin.
   template <class U>
   Vec3<U> road(const U& u) const {
-    const auto [sa, ca] = sincos(u / ring);
+    const auto [sa, ca] = sin_cos(u / ring);
     const U r = ring + meander * sin(k_meander * u);
     const U n = r * sa, e = ring - r * ca;
     return {std::cos(yaw0) * n - std::sin(yaw0) * e, std::sin(yaw0) * n + std::cos(yaw0) * e,

@@ -40,9 +40,9 @@ struct HighDynamics {
 
   template <class S>
   Pose<S> pose(const S& t) const {
-    const auto [s, c] = sincos(omega * t);
+    const auto [s, c] = sin_cos(omega * t);
     const S x = speed * t, y = radius * (S(1) - c), up = radius * s;
-    const auto [sw, cw] = sincos(omega_w * t);
+    const auto [sw, cw] = sin_cos(omega_w * t);
     Pose<S> p;
     origin.apply(std::cos(course) * x - std::sin(course) * y, std::sin(course) * x + std::cos(course) * y, up,
                  p.lat, p.lon, p.h);

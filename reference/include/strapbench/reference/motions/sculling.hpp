@@ -34,7 +34,7 @@ struct Sculling {
 
   template <class S>
   Pose<S> pose(const S& t) const {
-    const auto [s, c] = sincos(omega * t);
+    const auto [s, c] = sin_cos(omega * t);
     const S d = (-accel / (Real(omega) * omega)) * s;  // along the base y axis
     Pose<S> p;
     origin.apply(S(-std::sin(yaw)) * d, S(std::cos(yaw)) * d, S(0), p.lat, p.lon, p.h);

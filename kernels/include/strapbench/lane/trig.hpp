@@ -1,0 +1,161 @@
+// sin_cos: sine and cosine of one angle, one source for T = double and T = xsimd::batch<double>, each lane's
+// value its own arithmetic. It replaces std::sin/std::cos and xsimd::sincos in every kernel because:
+//   - xsimd's sincos picks its argument reduction for the whole pack (tests like "all lanes ≤ π/4"), so
+//     one lane's value decides the code path, and the rounding, of its neighbours; here each lane's
+//     arithmetic is its own, so a NaN neighbour cannot move a bit of an ordinary lane;
+//   - the scalar and batch paths round identically, so a batch lane equals the scalar result bit for bit.
+//
+// Method (Cody & Waite, "Software Manual for the Elementary Functions", 1980, ch. 8): n = nearest integer
+// to x·2/π, r = x − n·π/2 with π/2 in three parts applied by fused multiply-adds, then the minimax
+// polynomials of fdlibm's __kernel_sin / __kernel_cos on [−π/4, π/4] (Sun Microsystems, 1993; their
+// coefficients, |error| < 2^−58 relative), and the quadrant n mod 4 chosen by selects.
+// Error ≤ 1 ulp on [−π/4, π/4] and ≤ 1.5 ulp for |x| ≤ 1e6 (measured in kernels/tests/trig_test.cpp);
+// beyond, the reduction loses bits, and for |x| ≳ 1e16 the result is meaningless (possibly NaN). NaN and
+// ±Inf give NaN.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <utility>
+
+#include "strapbench/lane/lane.hpp"
+
+namespace strapbench {
+
+namespace trig_detail {
+inline constexpr double k2OverPi = 0.6366197723675814;
+// π/2 = kPio2Hi + kPio2Mid + kPio2Lo to about 2^−163 (each the double nearest to what remains).
+inline constexpr double kPio2Hi = 1.5707963267948966;       // 0x1.921fb54442d18p+0
+inline constexpr double kPio2Mid = 6.123233995736766e-17;   // 0x1.1a62633145c07p-54
+inline constexpr double kPio2Lo = -1.4973849048591698e-33;  // -0x1.f1976b7ed8fbcp-110
+// fdlibm k_sin.c: sin r ≈ r + r³ (S1 + z S2 + … + z⁵ S6), z = r².
+inline constexpr double kS1 = -1.66666666666666324348e-01, kS2 = 8.33333333332248946124e-03,
+                        kS3 = -1.98412698298579493134e-04, kS4 = 2.75573137070700676789e-06,
+                        kS5 = -2.50507602534068634195e-08, kS6 = 1.58969099521155010221e-10;
+// fdlibm k_cos.c: cos r ≈ 1 − z/2 + z² (C1 + z C2 + … + z⁵ C6).
+inline constexpr double kC1 = 4.16666666666666019037e-02, kC2 = -1.38888888888741095749e-03,
+                        kC3 = 2.48015872894767294178e-05, kC4 = -2.75573143513906633035e-07,
+                        kC5 = 2.08757232129817482790e-09, kC6 = -1.13596475577881948265e-11;
+}  // namespace trig_detail
+
+/// sin r and cos r on [−π/4, π/4] (the fdlibm polynomials).
+template <class T>
+inline std::pair<T, T> sin_cos_kernel(const T& r) {
+  using namespace trig_detail;
+  const T z = r * r;
+  const T ps = mul_add(
+      z, mul_add(z, mul_add(z, mul_add(z, mul_add(z, T(kS6), T(kS5)), T(kS4)), T(kS3)), T(kS2)), T(kS1));
+  const T s = mul_add(r * z, ps, r);
+  // cos: 1 − z/2 rounds badly near r = π/4; w + ((1 − w) − z/2) recovers that rounding (as fdlibm does).
+  const T pc = mul_add(
+      z, mul_add(z, mul_add(z, mul_add(z, mul_add(z, T(kC6), T(kC5)), T(kC4)), T(kC3)), T(kC2)), T(kC1));
+  const T hz = T(0.5) * z;
+  const T w = T(1.0) - hz;
+  return {s, w + (((T(1.0) - w) - hz) + (z * z) * pc)};
+}
+
+/// {sin x, cos x} for any lane type with mul_add, floor, comparisons and select (double, Batch, bench's
+/// counting type). Kernels call the overloads below, so that a long double or jet argument never lands here.
+template <class T>
+inline std::pair<T, T> sin_cos_lanes(const T& x) {
+  using namespace trig_detail;
+  using std::abs;
+  using std::floor;
+  // Where every lane has |x| ≤ 0.78 (< π/4 by a margin that keeps n = 0 through the rounding of x·2/π + ½),
+  // the reduction below would return r = x and q = 0 exactly (−0·π/2 + x = x): skipping it gives the same
+  // bits, only sooner. So this branch depends on the neighbours but no lane's value does (trig_test checks
+  // mixed packs against single values bit for bit). Every update's ϕ/2 and ζ/2 take it.
+  if (all_lanes(abs(x) <= T(0.78)))
+    return sin_cos_kernel(x);
+  const T n = floor(mul_add(x, T(k2OverPi), T(0.5)));
+  // Fused multiply-adds spelled out (mul_add), not left to contraction, so that every instantiation rounds
+  // alike and the reduction keeps the bits of n·π/2 that a separate product would round away.
+  const T r = mul_add(-n, T(kPio2Lo), mul_add(-n, T(kPio2Mid), mul_add(-n, T(kPio2Hi), x)));
+  const auto [s, c] = sin_cos_kernel(r);
+  // Quadrant q = n mod 4: sin x = (s, c, −s, −c)[q], cos x = (c, −s, −c, s)[q].
+  const T q = n - T(4.0) * floor(T(0.25) * n);
+  const auto odd = q - T(2.0) * floor(T(0.5) * q) != T(0.0);
+  const auto sin_negative = q >= T(2.0);
+  const auto cos_negative = (q == T(1.0)) | (q == T(2.0));
+  const T sin_abs = select(odd, c, s), cos_abs = select(odd, s, c);
+  return {select(sin_negative, -sin_abs, sin_abs), select(cos_negative, -cos_abs, cos_abs)};
+}
+
+/// {sin x, cos x}. See the file comment for the method, its error and its domain. Other scalar types bring
+/// their own sin_cos, found by argument-dependent lookup (reference/'s jets do).
+inline std::pair<double, double> sin_cos(double x) {
+  return sin_cos_lanes(x);
+}
+template <class A>
+inline std::pair<xsimd::batch<double, A>, xsimd::batch<double, A>> sin_cos(const xsimd::batch<double, A>& x) {
+  return sin_cos_lanes(x);
+}
+/// Not converted to double in silence: a long double angle wants a long double sin_cos.
+std::pair<long double, long double> sin_cos(long double x) = delete;
+
+/// Below this squared angle [rad²] the series replace the closed forms. At x² = 1e-4 the first dropped
+/// term of every series below is < 1e-19 relative, well under one ulp, and the closed forms are still
+/// accurate there, so the switch is seamless to rounding.
+inline constexpr double kSmallAngleSq = 1e-4;
+
+/// sin(x/2)/x and cos(x/2) from x² — the coefficients of the quaternion of a rotation vector of norm x.
+/// Exact (to rounding) at x = 0, never NaN. Taylor: 1/2 − x²/48 + x⁴/3840 − x⁶/645120.
+template <class T>
+inline std::pair<T, T> half_sinc_cos(const T& x2) {
+  using std::sqrt;
+  const auto small = x2 < T(kSmallAngleSq);
+  const T x = sqrt(select(small, T(1.0), x2));
+  const auto [s, c] = sin_cos(T(0.5) * x);
+  const T series_s = T(0.5) + x2 * (T(-1.0 / 48.0) + x2 * (T(1.0 / 3840.0) + x2 * T(-1.0 / 645120.0)));
+  const T series_c = T(1.0) + x2 * (T(-1.0 / 8.0) + x2 * (T(1.0 / 384.0) + x2 * T(-1.0 / 46080.0)));
+  return {select(small, series_s, s / x), select(small, series_c, c)};
+}
+
+/// sin(x)/x and (1 − cos x)/x² from x² — the Rodrigues coefficients of exp([ϕ×]).
+/// (1 − cos x) is formed as 2 sin²(x/2) to avoid cancellation. Exact at x = 0, never NaN.
+template <class T>
+inline std::pair<T, T> sinc_cosc(const T& x2) {
+  using std::sqrt;
+  const auto small = x2 < T(kSmallAngleSq);
+  const T x2_safe = select(small, T(1.0), x2);
+  const T x = sqrt(x2_safe);
+  const auto [sh, ch] = sin_cos(T(0.5) * x);
+  const T sinc = T(2.0) * sh * ch / x;
+  const T cosc = T(2.0) * sh * sh / x2_safe;
+  const T series_a = T(1.0) + x2 * (T(-1.0 / 6.0) + x2 * (T(1.0 / 120.0) + x2 * T(-1.0 / 5040.0)));
+  const T series_b = T(0.5) + x2 * (T(-1.0 / 24.0) + x2 * (T(1.0 / 720.0) + x2 * T(-1.0 / 40320.0)));
+  return {select(small, series_a, sinc), select(small, series_b, cosc)};
+}
+
+/// 1/k! for k = 0..32, each the double nearest to it (formed in long double).
+inline constexpr auto kInverseFactorial = [] {
+  std::array<double, 33> f{};
+  long double v = 1.0L;
+  for (int k = 0; k <= 32; ++k) {
+    if (k > 0)
+      v /= static_cast<long double>(k);
+    f[std::size_t(k)] = static_cast<double>(v);
+  }
+  return f;
+}();
+
+/// sin(x/2)/x and cos(x/2) from x², by their Taylor series alone: sin y / y = Σ (−y²)^k / (2k+1)!,
+/// cos y = Σ (−y²)^k / (2k)!, y = x/2, summed by Horner to k = 15 and 16. No square root, division or
+/// sin_cos (in a SIMD lane a third of half_sinc_cos's cost), and smooth through x = 0. Within a few ulps
+/// for |x| ≤ 2π, where the first dropped term is below 3e-20; beyond, the truncation error grows (5e-12 at
+/// 4π). Meant for one update's rotation vector, which no IMU turns through a full circle; half_sinc_cos
+/// serves any angle.
+template <class T>
+inline std::pair<T, T> half_sinc_cos_series(const T& x2) {
+  const T u = T(-0.25) * x2;  // −y²
+  T s = T(kInverseFactorial[31]);
+  T c = T(kInverseFactorial[32]);
+  for (int k = 14; k >= 0; --k)
+    s = mul_add(u, s, T(kInverseFactorial[std::size_t(2 * k + 1)]));
+  for (int k = 15; k >= 0; --k)
+    c = mul_add(u, c, T(kInverseFactorial[std::size_t(2 * k)]));
+  return {T(0.5) * s, c};
+}
+
+}  // namespace strapbench

@@ -1,0 +1,123 @@
+// lane/trig.hpp: the kernels' own sin_cos and the series quaternion coefficients, against long-double libm,
+// and their lanes against the scalar instantiation bit for bit.
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "strapbench/lane/trig.hpp"
+
+namespace strapbench {
+namespace {
+
+/// |got − ref| in units of the last place of ref rounded to double.
+double ulps(double got, long double ref) {
+  const double r = std::abs(static_cast<double>(ref));
+  const double ulp = r == 0.0 ? std::numeric_limits<double>::denorm_min()
+                              : std::nextafter(r, std::numeric_limits<double>::infinity()) - r;
+  return static_cast<double>(std::abs(static_cast<long double>(got) - ref) / ulp);
+}
+
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+TEST(SinCos, WithinOneAndAHalfUlpsUpToAMillionRadians) {
+  // Measured: 0.75 ulp on [−π/4, π/4] (no reduction), 1.50 ulp at most beyond (the reduced argument's own
+  // rounding); the bound is the file comment's promise.
+  std::mt19937_64 rng(7);
+  for (double range : {M_PI / 4, 2 * M_PI, 20 * M_PI, 1e3, 1e6}) {
+    std::uniform_real_distribution<double> u(-range, range);
+    double worst_s = 0.0, worst_c = 0.0;
+    for (int i = 0; i < 200000; ++i) {
+      const double x = u(rng);
+      const auto [s, c] = sin_cos(x);
+      worst_s = std::max(worst_s, ulps(s, std::sin(static_cast<long double>(x))));
+      worst_c = std::max(worst_c, ulps(c, std::cos(static_cast<long double>(x))));
+    }
+    std::printf("[ measured ] sin_cos on |x| <= %g: sin %.3f ulp, cos %.3f ulp\n", range, worst_s, worst_c);
+    EXPECT_LE(worst_s, range <= M_PI / 4 ? 1.0 : 1.5) << range;
+    EXPECT_LE(worst_c, range <= M_PI / 4 ? 1.0 : 1.5) << range;
+  }
+}
+
+TEST(SinCos, AccurateNextToMultiplesOfHalfPi) {
+  // Where the result is tiny, only the three-part π/2 keeps its relative accuracy.
+  double worst = 0.0;
+  for (int k = 1; k < 20000; ++k) {
+    const double x0 = k * M_PI_2;
+    for (double x : {x0, std::nextafter(x0, 0.0), std::nextafter(x0, 1e9)}) {
+      const auto [s, c] = sin_cos(x);
+      worst = std::max({worst, ulps(s, std::sin(static_cast<long double>(x))),
+                        ulps(c, std::cos(static_cast<long double>(x)))});
+    }
+  }
+  std::printf("[ measured ] sin_cos next to k pi/2: %.3f ulp\n", worst);
+  EXPECT_LE(worst, 1.0);
+}
+
+TEST(SinCos, ExactValuesAndNonFiniteInput) {
+  EXPECT_EQ(sin_cos(0.0).first, 0.0);
+  EXPECT_EQ(sin_cos(0.0).second, 1.0);
+  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity()}) {
+    EXPECT_TRUE(std::isnan(sin_cos(bad).first)) << bad;
+    EXPECT_TRUE(std::isnan(sin_cos(bad).second)) << bad;
+  }
+}
+
+// Lane isolation in its strongest form: every lane of a pack, whatever its neighbours (NaN, ±Inf, huge), is
+// the scalar function of its own value, bit for bit.
+TEST(SinCos, EveryLaneIsTheScalarResultBitForBit) {
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  const double pool[] = {0.0,  -0.0, 1e-300, 0.3,  0.785398, 1.0, 1.6,  3.0, -2.5,  10.0,
+                         60.0, 1e3,  1e7,    1e15, 1e300,    inf, -inf, nan, 5e-324};
+  constexpr std::size_t n = sizeof(pool) / sizeof(pool[0]);
+  for (std::size_t shift = 0; shift < n; ++shift) {
+    alignas(64) double in[kLanes<Batch>];
+    for (std::size_t i = 0; i < kLanes<Batch>; ++i)
+      in[i] = pool[(shift + 3 * i) % n];
+    const auto [s, c] = sin_cos(Batch::load_aligned(in));
+    for (std::size_t i = 0; i < kLanes<Batch>; ++i) {
+      const auto [s1, c1] = sin_cos(in[i]);
+      EXPECT_TRUE(same_bits(lane_get(s, i), s1)) << in[i] << " shift " << shift;
+      EXPECT_TRUE(same_bits(lane_get(c, i), c1)) << in[i] << " shift " << shift;
+    }
+  }
+}
+
+TEST(HalfSincCosSeries, MatchesTheClosedFormUpToAFullTurn) {
+  double worst_s = 0.0, worst_c = 0.0;
+  for (int i = 0; i <= 100000; ++i) {
+    const double x = 2 * M_PI * i / 100000.0;
+    const long double xl = x;
+    const auto [s, c] = half_sinc_cos_series(x * x);
+    worst_s = std::max(worst_s, double(std::abs(s - (x == 0 ? 0.5L : std::sin(xl / 2) / xl))));
+    worst_c = std::max(worst_c, double(std::abs(c - std::cos(xl / 2))));
+  }
+  std::printf("[ measured ] half_sinc_cos_series on [0, 2pi]: %.3g (sinc), %.3g (cos)\n", worst_s, worst_c);
+  EXPECT_LT(worst_s, 2.5e-16);  // both within 3.5 ulp of values of magnitude <= 1
+  EXPECT_LT(worst_c, 8e-16);
+  EXPECT_EQ(half_sinc_cos_series(0.0).first, 0.5);
+  EXPECT_EQ(half_sinc_cos_series(0.0).second, 1.0);
+}
+
+TEST(HalfSincCosSeries, BatchLanesAreTheScalarResultBitForBit) {
+  alignas(64) double in[kLanes<Batch>];
+  for (std::size_t i = 0; i < kLanes<Batch>; ++i)
+    in[i] = 0.37 * double(i * i);
+  in[1] = std::numeric_limits<double>::quiet_NaN();
+  const auto [s, c] = half_sinc_cos_series(Batch::load_aligned(in));
+  for (std::size_t i = 0; i < kLanes<Batch>; ++i) {
+    const auto [s1, c1] = half_sinc_cos_series(in[i]);
+    EXPECT_TRUE(same_bits(lane_get(s, i), s1)) << i;
+    EXPECT_TRUE(same_bits(lane_get(c, i), c1)) << i;
+  }
+}
+
+}  // namespace
+}  // namespace strapbench
