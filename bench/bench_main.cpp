@@ -176,8 +176,9 @@ void bm_scalar(benchmark::State& st, std::size_t n, OpCounts ops) {
 }
 
 template <class K>
-void bm_batch(benchmark::State& st, std::size_t n, Order order, int threads, OpCounts ops) {
-  VehicleBatch<K> b(initial_states(n), {.threads = threads});
+void bm_batch(benchmark::State& st, std::size_t n, Order order, int threads, OpCounts ops,
+              int chunks_per_thread = batch::BatchOptions{}.chunks_per_thread) {
+  VehicleBatch<K> b(initial_states(n), {.threads = threads, .chunks_per_thread = chunks_per_thread});
   const IncrementBlock& in = block_for(n, K::kSamples);
   for (auto _ : st) {
     if (order == Order::vehicle_major) {
@@ -319,6 +320,12 @@ void register_all(std::map<std::string, std::string>& context) {
       for (std::size_t n : {std::size_t(4096), std::size_t(1000000)})
         add("eigen/seed/" + nname(n), n == 4096,
             [n, ops](benchmark::State& st) { bm_eigen_seed(st, n, ops); });
+      // The engine's default (dynamic, 8 chunks per thread) against one equal static range per thread.
+      for (Order order : {Order::epoch_major, Order::vehicle_major})
+        for (std::size_t n : {std::size_t(4096), std::size_t(1000000)})
+          add(std::string("omp/seed/") + (order == Order::epoch_major ? "epoch" : "vehicle") + "_static/" +
+                  nname(n) + "/threads:2",
+              n == 4096, [n, order, ops](benchmark::State& st) { bm_batch<K>(st, n, order, 2, ops, 1); });
       for (std::size_t n : {std::size_t(512), std::size_t(4096)})
         for (int chunk : {1, 8})
           add("omp/seed/epoch_dynamic" + std::to_string(chunk) + "/" + nname(n) + "/threads:2", n == 4096,

@@ -74,10 +74,11 @@ class Counted {
   friend Counted mul_add(Counted a, Counted b, Counted c) { return fma(a, b, c); }
   friend Counted sin(Counted a) { return ++g_ops.sin, Counted(std::sin(a.v)); }
   friend Counted cos(Counted a) { return ++g_ops.cos, Counted(std::cos(a.v)); }
-  // The kernels' own polynomial sin_cos, so that its arithmetic is counted in the flops like the rest.
+  // The kernels' own polynomial sin_cos, so that its arithmetic is counted in the flops like the rest;
+  // always the reducing path (the batch pays it whenever one lane of a pack needs it).
   friend std::pair<Counted, Counted> sin_cos(Counted a) {
     ++g_ops.sincos;
-    return sin_cos_lanes(a);
+    return sin_cos_reduced(a);
   }
   friend Counted atan2(Counted y, Counted x) { return ++g_ops.atan2, Counted(std::atan2(y.v, x.v)); }
   friend Counted tan(Counted a) { return ++g_ops.other_math, Counted(std::tan(a.v)); }

@@ -44,6 +44,9 @@ struct BatchOptions {
   /// Fewer packs than this per thread run on one thread: a fork/join costs microseconds, a pack-step about
   /// 0.15 µs, so tiny batches are faster alone (and the results are the same either way).
   int min_packs_per_thread = 16;
+  /// Work is handed to threads in this many chunks per thread, dynamically (1: one equal range each). The
+  /// results are the same bits whatever the choice; only the balance between unequal cores changes.
+  int chunks_per_thread = 8;
 };
 
 template <class K>
@@ -218,19 +221,18 @@ class VehicleBatch {
       advance_packs(0, np, in, first_epoch, epochs);
       return;
     }
-    // A static partition into equal contiguous ranges, one per thread (OpenMP's schedule(static) without
-    // the per-pack call): no work-sharing traffic, and every pack costs the same (branch-free kernels), so
-    // dynamic scheduling buys nothing but its per-chunk atomics (measured: bench/README.md).
-#pragma omp parallel num_threads(threads)
-    {
-#ifdef _OPENMP
-      const std::size_t t = std::size_t(omp_get_thread_num()), nt = std::size_t(omp_get_num_threads());
-#else
-      const std::size_t t = 0, nt = 1;
-#endif
-      const std::size_t groups = (np + kGroup - 1) / kGroup;  // ranges of whole groups: no idle slots
-      advance_packs(std::min(np, groups * t / nt * kGroup), std::min(np, groups * (t + 1) / nt * kGroup), in,
-                    first_epoch, epochs);
+    // Contiguous chunks of whole groups, chunks_per_thread per thread, handed out dynamically: every pack
+    // costs the same, but the cores of a shared machine do not run at the same speed (a neighbour on the
+    // sibling hyperthread, an interrupt), and with equal static ranges the slowest core sets the time.
+    // A handful of chunks per thread costs a few atomics per run and lets the faster core take more.
+    const std::size_t groups = (np + kGroup - 1) / kGroup;
+    const std::size_t per_chunk = std::max<std::size_t>(
+        1, groups / (std::size_t(threads) * std::size_t(std::max(1, opt_.chunks_per_thread))));
+    const long chunks = long((groups + per_chunk - 1) / per_chunk);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (long c = 0; c < chunks; ++c) {
+      const std::size_t g0 = std::size_t(c) * per_chunk;
+      advance_packs(g0 * kGroup, std::min(np, (g0 + per_chunk) * kGroup), in, first_epoch, epochs);
     }
   }
 

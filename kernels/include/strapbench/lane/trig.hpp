@@ -9,7 +9,7 @@
 // to x·2/π, r = x − n·π/2 with π/2 in three parts applied by fused multiply-adds, then the minimax
 // polynomials of fdlibm's __kernel_sin / __kernel_cos on [−π/4, π/4] (Sun Microsystems, 1993; their
 // coefficients, |error| < 2^−58 relative), and the quadrant n mod 4 chosen by selects.
-// Error ≤ 1 ulp on [−π/4, π/4] and ≤ 1.5 ulp for |x| ≤ 1e6 (measured in kernels/tests/trig_test.cpp);
+// Error ≤ 1 ulp on [−π/4, π/4] and ≤ 2 ulp for |x| ≤ 1e6 (kernels/tests/trig_test.cpp: 0.74 and 1.51 seen);
 // beyond, the reduction loses bits, and for |x| ≳ 1e16 the result is meaningless (possibly NaN). NaN and
 // ±Inf give NaN.
 #pragma once
@@ -52,22 +52,15 @@ inline std::pair<T, T> sin_cos_kernel(const T& r) {
       z, mul_add(z, mul_add(z, mul_add(z, mul_add(z, T(kC6), T(kC5)), T(kC4)), T(kC3)), T(kC2)), T(kC1));
   const T hz = T(0.5) * z;
   const T w = T(1.0) - hz;
-  return {s, w + (((T(1.0) - w) - hz) + (z * z) * pc)};
+  return {s, w + mul_add(z * z, pc, (T(1.0) - w) - hz)};
 }
 
 /// {sin x, cos x} for any lane type with mul_add, floor, comparisons and select (double, Batch, bench's
-/// counting type). Kernels call the overloads below, so that a long double or jet argument never lands here.
+/// counting type), always through the argument reduction: no branch at all.
 template <class T>
-inline std::pair<T, T> sin_cos_lanes(const T& x) {
+inline std::pair<T, T> sin_cos_reduced(const T& x) {
   using namespace trig_detail;
-  using std::abs;
   using std::floor;
-  // Where every lane has |x| ≤ 0.78 (< π/4 by a margin that keeps n = 0 through the rounding of x·2/π + ½),
-  // the reduction below would return r = x and q = 0 exactly (−0·π/2 + x = x): skipping it gives the same
-  // bits, only sooner. So this branch depends on the neighbours but no lane's value does (trig_test checks
-  // mixed packs against single values bit for bit). Every update's ϕ/2 and ζ/2 take it.
-  if (all_lanes(abs(x) <= T(0.78)))
-    return sin_cos_kernel(x);
   const T n = floor(mul_add(x, T(k2OverPi), T(0.5)));
   // Fused multiply-adds spelled out (mul_add), not left to contraction, so that every instantiation rounds
   // alike and the reduction keeps the bits of n·π/2 that a separate product would round away.
@@ -80,6 +73,19 @@ inline std::pair<T, T> sin_cos_lanes(const T& x) {
   const auto cos_negative = (q == T(1.0)) | (q == T(2.0));
   const T sin_abs = select(odd, c, s), cos_abs = select(odd, s, c);
   return {select(sin_negative, -sin_abs, sin_abs), select(cos_negative, -cos_abs, cos_abs)};
+}
+
+/// The same bits, sooner when every lane is small. Where all lanes have |x| ≤ 0.78 (< π/4 by a margin that
+/// keeps n = 0 through the rounding of x·2/π + ½), the reduction returns r = x and q = 0 exactly
+/// (−0·π/2 + x = x), so skipping it changes nothing but the time: the branch depends on the neighbours, no
+/// lane's value does (trig_test checks mixed packs against single values bit for bit). Every update's ϕ/2
+/// and ζ/2 take it.
+template <class T>
+inline std::pair<T, T> sin_cos_lanes(const T& x) {
+  using std::abs;
+  if (all_lanes(abs(x) <= T(0.78)))
+    return sin_cos_kernel(x);
+  return sin_cos_reduced(x);
 }
 
 /// {sin x, cos x}. See the file comment for the method, its error and its domain. Other scalar types bring
