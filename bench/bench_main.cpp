@@ -4,7 +4,8 @@
 // Catalogue at registration, so a kernel added there is benchmarked with no edit here.
 //
 // Default run: a short preset (a minute or two on 2 cores). `--full` runs the whole sweep;
-// any --benchmark_filter replaces the preset. Counters, per benchmark:
+// any --benchmark_filter replaces the preset; `--targets` measures the speed targets (targets.hpp). Counters,
+// per benchmark:
 //   vsteps/s, ns/vstep      vehicle-steps (navigation updates of one vehicle, kSamples samples each)
 //   flops/vstep             exact, from the kernel instantiated with a counting scalar (counting.hpp)
 //   GFLOP/s, frac_fma_peak  arithmetic throughput and its fraction of the measured FMA peak (same threads)
@@ -30,6 +31,7 @@
 #include "strapbench/batch/vehicle_batch.hpp"
 #include "strapbench/convert/attitude.hpp"
 #include "strapbench/kernels/catalogue.hpp"
+#include "targets.hpp"
 
 namespace strapbench::bench {
 namespace {
@@ -340,12 +342,18 @@ void register_all(std::map<std::string, std::string>& context) {
 int main(int argc, char** argv) {
   using namespace strapbench::bench;
   std::vector<char*> args;
-  bool full = false, filtered = false;
+  bool full = false, filtered = false, targets = false, repeated = false;
   for (int i = 0; i < argc; ++i) {
     if (std::strcmp(argv[i], "--full") == 0) {
       full = true;
       continue;
     }
+    if (std::strcmp(argv[i], "--targets") == 0) {
+      targets = true;
+      continue;
+    }
+    if (std::strncmp(argv[i], "--benchmark_repetitions", 23) == 0)
+      repeated = true;
     if (std::strncmp(argv[i], "--benchmark_filter", 18) == 0)
       filtered = true;
     args.push_back(argv[i]);
@@ -354,7 +362,15 @@ int main(int argc, char** argv) {
   std::map<std::string, std::string> context;
   register_all(context);
   std::string filter;
-  if (!full && !filtered) {
+  std::vector<std::string> target_args;
+  if (targets) {
+    target_args = {"--benchmark_filter=" + targets_filter(), "--benchmark_enable_random_interleaving=true",
+                   "--benchmark_report_aggregates_only=true"};
+    if (!repeated)
+      target_args.push_back("--benchmark_repetitions=7");
+    for (std::string& a : target_args)
+      args.push_back(a.data());
+  } else if (!full && !filtered) {
     filter = "--benchmark_filter=^(";
     for (std::size_t i = 0; i < g_preset.size(); ++i)
       filter += (i ? "|" : "") + g_preset[i];
@@ -374,7 +390,13 @@ int main(int argc, char** argv) {
   }
   for (const auto& [k, v] : context)
     benchmark::AddCustomContext(k, v);
-  benchmark::RunSpecifiedBenchmarks();
+  if (targets) {
+    TargetReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    print_targets(reporter.medians());
+  } else {
+    benchmark::RunSpecifiedBenchmarks();
+  }
   benchmark::Shutdown();
   return 0;
 }
