@@ -26,8 +26,8 @@ inline constexpr std::size_t kPack = kLanes<Batch>;
 inline constexpr std::size_t kAlignBytes = 64;
 
 /// Arrays this large are aligned to, and asked to live on, 2 MiB transparent huge pages: a pack's 37 state
-/// rows lie on 37 pages and the increments stream through a new 4 KiB page every half pack, so at
-/// N = 10^6 the page walks alone cost about a tenth of the step (bench/README.md).
+/// rows lie on 37 pages and the increments stream through a new 4 KiB page every half pack. Measured, the
+/// engine alone, seed, N = 10^6, vehicle-major: 50-64 M vehicle-steps/s with, 49-55 without.
 inline constexpr std::size_t kHugePageBytes = std::size_t(2) << 20;
 inline constexpr std::size_t kHugeArrayBytes = 2 * kHugePageBytes;
 

@@ -125,14 +125,16 @@ class VehicleBatch {
     return c;
   }
 
-  /// Packs stepped side by side, as one group: the step is one long dependency chain (and, with the
-  /// branch-free sin_cos, one basic block), so two independent chains give the out-of-order core the
-  /// parallelism one lacks. Measured on Zen 5 (seed, vehicle-major, N = 4096): 2 packs +14% over 1; 4 no
-  /// more.
+  /// Packs advance in groups of two, stepped one after the other within each epoch: the two steps are
+  /// independent, so the out-of-order core overlaps the end of one with the start of the other (a step is
+  /// one long dependency chain), and the group's states sit in small arrays in L1 rather than in the
+  /// registers the flattened step would spill anyway. Measured (the engine alone, seed, N = 64, one thread):
+  /// 72 vs 56 M vehicle-steps/s for one pack at a time; four packs, or two unrolled into one block, no
+  /// better.
   static constexpr std::size_t kGroup = 2;
 
   /// Advances packs [first, last) through `epochs` updates from epoch `first_epoch` on, kGroup packs at a
-  /// time (their states stay in registers over the epochs). This is what each thread runs on its share.
+  /// time (their states stay in L1 over the epochs). This is what each thread runs on its share.
   /// A group past `last` repeats its first pack in the empty slot and does not store it: a pack's
   /// arithmetic never depends on its slot or its partner, so results do not depend on the partition.
   /// Flattened: GCC's inliner otherwise leaves the kernel's helpers as calls that pass every lane value
