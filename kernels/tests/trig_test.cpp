@@ -91,17 +91,24 @@ TEST(SinCos, EveryLaneIsTheScalarResultBitForBit) {
 }
 
 TEST(HalfSincCosSeries, MatchesTheClosedFormUpToAFullTurn) {
-  double worst_s = 0.0, worst_c = 0.0;
+  // Worst absolute errors up to half a turn (every realistic update) and up to a full turn, where the
+  // alternating terms reach cosh(π) ≈ 11.6 and their rounding adds up: measured 1.1e-16 / 2.3e-16 (sinc,
+  // cos) to π and 1.3e-16 / 8.2e-16 to 2π (Estrin; Horner: 6.7e-16 to 2π).
+  double worst[2][2] = {{0, 0}, {0, 0}};
   for (int i = 0; i <= 100000; ++i) {
     const double x = 2 * M_PI * i / 100000.0;
     const long double xl = x;
     const auto [s, c] = half_sinc_cos_series(x * x);
-    worst_s = std::max(worst_s, double(std::abs(s - (x == 0 ? 0.5L : std::sin(xl / 2) / xl))));
-    worst_c = std::max(worst_c, double(std::abs(c - std::cos(xl / 2))));
+    const int half = x <= M_PI ? 0 : 1;
+    worst[half][0] = std::max(worst[half][0], double(std::abs(s - (x == 0 ? 0.5L : std::sin(xl / 2) / xl))));
+    worst[half][1] = std::max(worst[half][1], double(std::abs(c - std::cos(xl / 2))));
   }
-  std::printf("[ measured ] half_sinc_cos_series on [0, 2pi]: %.3g (sinc), %.3g (cos)\n", worst_s, worst_c);
-  EXPECT_LT(worst_s, 2.5e-16);  // both within 3.5 ulp of values of magnitude <= 1
-  EXPECT_LT(worst_c, 8e-16);
+  std::printf("[ measured ] half_sinc_cos_series to pi: %.3g (sinc), %.3g (cos); to 2pi: %.3g, %.3g\n",
+              worst[0][0], worst[0][1], worst[1][0], worst[1][1]);
+  EXPECT_LT(worst[0][0], 2e-16);  // about an ulp of the values (sinc <= 0.5, |cos| <= 1)
+  EXPECT_LT(worst[0][1], 3e-16);
+  EXPECT_LT(worst[1][0], 2e-16);
+  EXPECT_LT(worst[1][1], 1e-15);  // 4.5 ulp of 1: the file comment's "a few ulps"
   EXPECT_EQ(half_sinc_cos_series(0.0).first, 0.5);
   EXPECT_EQ(half_sinc_cos_series(0.0).second, 1.0);
 }

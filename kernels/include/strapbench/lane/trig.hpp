@@ -8,7 +8,8 @@
 // Method (Cody & Waite, "Software Manual for the Elementary Functions", 1980, ch. 8): n = nearest integer
 // to x·2/π, r = x − n·π/2 with π/2 in three parts applied by fused multiply-adds, then the minimax
 // polynomials of fdlibm's __kernel_sin / __kernel_cos on [−π/4, π/4] (Sun Microsystems, 1993; their
-// coefficients, |error| < 2^−58 relative), and the quadrant n mod 4 chosen by selects.
+// coefficients, |error| < 2^−58 relative; evaluated by Estrin's scheme), and the quadrant n mod 4 chosen by
+// selects.
 // Error ≤ 1 ulp on [−π/4, π/4] and ≤ 2 ulp for |x| ≤ 1e6 (kernels/tests/trig_test.cpp: 0.74 and 1.51 seen);
 // beyond, the reduction loses bits, and for |x| ≳ 1e16 the result is meaningless (possibly NaN). NaN and
 // ±Inf give NaN.
@@ -39,17 +40,40 @@ inline constexpr double kC1 = 4.16666666666666019037e-02, kC2 = -1.3888888888874
                         kC5 = 2.08757232129817482790e-09, kC6 = -1.13596475577881948265e-11;
 }  // namespace trig_detail
 
-/// sin r and cos r on [−π/4, π/4] (the fdlibm polynomials).
+/// Σ c_k u^k by Estrin's scheme: pairs c_{2i} + c_{2i+1} u, then pairs of pairs with u², u⁴, … Same work as
+/// Horner's rule give or take a few products, but log₂ L fused steps deep instead of L, and a strapdown step
+/// is latency-bound (Knuth, TAOCP vol. 2, §4.6.4). Measured, the engine alone, seed, N = 64: 74-78 vs 50-71
+/// M vehicle-steps/s with Horner's rule in the series quaternion.
+template <class T, std::size_t L>
+inline T estrin(const std::array<double, L>& c, const T& u) {
+  std::array<T, (L + 1) / 2> p;
+#pragma GCC unroll 16
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p[i] = 2 * i + 1 < L ? mul_add(T(c[2 * i + 1]), u, T(c[2 * i])) : T(c[2 * i]);
+  T x = u * u;
+  std::size_t n = p.size();
+#pragma GCC unroll 8
+  while (n > 1) {
+#pragma GCC unroll 16
+    for (std::size_t i = 0; i < n / 2; ++i)
+      p[i] = mul_add(p[2 * i + 1], x, p[2 * i]);
+    if (n % 2 == 1)
+      p[n / 2] = p[n - 1];
+    n = (n + 1) / 2;
+    x = x * x;
+  }
+  return p[0];
+}
+
+/// sin r and cos r on [−π/4, π/4] (the fdlibm polynomials, by Estrin's scheme).
 template <class T>
 inline std::pair<T, T> sin_cos_kernel(const T& r) {
   using namespace trig_detail;
   const T z = r * r;
-  const T ps = mul_add(
-      z, mul_add(z, mul_add(z, mul_add(z, mul_add(z, T(kS6), T(kS5)), T(kS4)), T(kS3)), T(kS2)), T(kS1));
+  const T ps = estrin(std::array<double, 6>{kS1, kS2, kS3, kS4, kS5, kS6}, z);
   const T s = mul_add(r * z, ps, r);
   // cos: 1 − z/2 rounds badly near r = π/4; w + ((1 − w) − z/2) recovers that rounding (as fdlibm does).
-  const T pc = mul_add(
-      z, mul_add(z, mul_add(z, mul_add(z, mul_add(z, T(kC6), T(kC5)), T(kC4)), T(kC3)), T(kC2)), T(kC1));
+  const T pc = estrin(std::array<double, 6>{kC1, kC2, kC3, kC4, kC5, kC6}, z);
   const T hz = T(0.5) * z;
   const T w = T(1.0) - hz;
   return {s, w + mul_add(z * z, pc, (T(1.0) - w) - hz)};
@@ -134,34 +158,31 @@ inline std::pair<T, T> sinc_cosc(const T& x2) {
   return {select(small, series_a, sinc), select(small, series_b, cosc)};
 }
 
-/// 1/k! for k = 0..32, each the double nearest to it (formed in long double).
-inline constexpr auto kInverseFactorial = [] {
-  std::array<double, 33> f{};
-  long double v = 1.0L;
-  for (int k = 0; k <= 32; ++k) {
+/// 1/(2k+1)! for k = 0..15 and 1/(2k)! for k = 0..16, each the double nearest to it (formed in long double):
+/// the Taylor coefficients of sin y / y and cos y in −y².
+template <int kFirst, std::size_t L>
+inline constexpr std::array<double, L> kInverseFactorialsEveryOther = [] {
+  std::array<double, L> f{};
+  long double v = 1.0L;  // 1/k!
+  for (int k = 0; k <= kFirst + 2 * (int(L) - 1); ++k) {
     if (k > 0)
       v /= static_cast<long double>(k);
-    f[std::size_t(k)] = static_cast<double>(v);
+    if (k >= kFirst && (k - kFirst) % 2 == 0)
+      f[std::size_t((k - kFirst) / 2)] = static_cast<double>(v);
   }
   return f;
 }();
 
 /// sin(x/2)/x and cos(x/2) from x², by their Taylor series alone: sin y / y = Σ (−y²)^k / (2k+1)!,
-/// cos y = Σ (−y²)^k / (2k)!, y = x/2, summed by Horner to k = 15 and 16. No square root, division or
-/// sin_cos (in a SIMD lane a third of half_sinc_cos's cost), and smooth through x = 0. Within a few ulps
-/// for |x| ≤ 2π, where the first dropped term is below 3e-20; beyond, the truncation error grows (5e-12 at
-/// 4π). Meant for one update's rotation vector, which no IMU turns through a full circle; half_sinc_cos
-/// serves any angle.
+/// cos y = Σ (−y²)^k / (2k)!, y = x/2, to k = 15 and 16 (Estrin's scheme). No square root, division or
+/// sin_cos, and smooth through x = 0. Within a few ulps for |x| ≤ 2π, where the first dropped term is below
+/// 3e-20; beyond, the truncation error grows (5e-12 at 4π). Meant for one update's rotation vector, which
+/// no IMU turns through a full circle; half_sinc_cos serves any angle.
 template <class T>
 inline std::pair<T, T> half_sinc_cos_series(const T& x2) {
   const T u = T(-0.25) * x2;  // −y²
-  T s = T(kInverseFactorial[31]);
-  T c = T(kInverseFactorial[32]);
-  for (int k = 14; k >= 0; --k)
-    s = mul_add(u, s, T(kInverseFactorial[std::size_t(2 * k + 1)]));
-  for (int k = 15; k >= 0; --k)
-    c = mul_add(u, c, T(kInverseFactorial[std::size_t(2 * k)]));
-  return {T(0.5) * s, c};
+  return {T(0.5) * estrin(kInverseFactorialsEveryOther<1, 16>, u),
+          estrin(kInverseFactorialsEveryOther<0, 17>, u)};
 }
 
 }  // namespace strapbench
