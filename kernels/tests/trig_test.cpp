@@ -22,8 +22,11 @@ double ulps(double got, long double ref) {
   return static_cast<double>(std::abs(static_cast<long double>(got) - ref) / ulp);
 }
 
+/// The same double to the bit, or both NaN (a NaN's sign and payload are not specified by the operations
+/// that make it, and differ between scalar and vector instructions on AVX2).
 bool same_bits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) ||
+         (std::isnan(a) && std::isnan(b));
 }
 
 TEST(SinCos, WithinTwoUlpsUpToAMillionRadians) {

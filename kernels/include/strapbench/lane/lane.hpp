@@ -1,10 +1,11 @@
 // Lane-generic primitives: the few operations that plain `double` and `xsimd::batch<double>` spell
-// differently, plus branch-free small-angle series. Every kernel is written against these, so one source
-// serves the scalar path (T = double) and the SIMD path (T = xsimd::batch<double>).
+// differently (trig.hpp builds sin_cos and the small-angle series on them). Every kernel is written against
+// these, so one source serves the scalar path (T = double) and the SIMD path (T = xsimd::batch<double>).
 //
-// Rule: nothing in kernels/ branches on a lane value. Where a formula has a removable singularity
+// Rule: no lane's value in kernels/ depends on a branch. Where a formula has a removable singularity
 // (sin x / x at x = 0), both branches are computed and `select` picks per lane, with the argument of the
-// unused branch made harmless so that no lane ever produces NaN or traps.
+// unused branch made harmless so that no lane ever produces NaN or traps. A branch on all_lanes is allowed
+// only where both sides give every lane the same bits (a fast path, as in sin_cos).
 #pragma once
 
 #include <cmath>
@@ -14,8 +15,8 @@
 
 #include <xsimd/xsimd.hpp>
 
-/// Inline everything a hot loop calls (GCC's inliner otherwise leaves xsimd's sincos and the kernels'
-/// helpers as calls that pass every lane value through the stack). Dropped under AddressSanitizer, where a
+/// Inline everything a hot loop calls (GCC's inliner otherwise leaves the kernels' helpers as calls that
+/// pass every lane value through the stack). Dropped under AddressSanitizer, where a
 /// fully inlined, instrumented body per kernel costs minutes of compile time and tests nothing more.
 #if defined(__SANITIZE_ADDRESS__)
 #define STRAPBENCH_FLATTEN
@@ -61,11 +62,12 @@ inline xsimd::batch<double, A> mul_add(const xsimd::batch<double, A>& a, const x
     return _mm512_fmadd_pd(a, b, c);
   else
 #endif
-    return xsimd::fma(a, b, c);  // FMA3 architectures have xsimd's fused kernel
+    // Fused on FMA3 architectures (xsimd's own kernel). Without hardware FMA this is x·y + z, and lanes
+    // may then differ in the last bit from the scalar std::fma (done in software).
+    return xsimd::fma(a, b, c);
 }
 
-// --- all_lanes: is a lane mask true in every lane (for a uniform fast path whose result is the same bits).
-// ---
+// --- all_lanes: is a mask true in every lane (for a uniform fast path that gives the same bits). ---
 inline bool all_lanes(bool m) {
   return m;
 }
