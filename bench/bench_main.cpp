@@ -135,7 +135,6 @@ double bytes_per_vstep(Order order, int samples) {
 
 void set_counters(benchmark::State& st, double vsteps_per_iter, const OpCounts& ops, double bytes,
                   int threads) {
-  const double rate = Counter::kIsIterationInvariantRate;
   st.counters["vsteps/s"] = Counter(vsteps_per_iter, Counter::kIsIterationInvariantRate);
   st.counters["ns/vstep"] =
       Counter(vsteps_per_iter * 1e-9, Counter::kIsIterationInvariantRate | Counter::kInvert);
@@ -149,7 +148,6 @@ void set_counters(benchmark::State& st, double vsteps_per_iter, const OpCounts& 
   st.counters["frac_triad_bw"] = Counter(vsteps_per_iter * bytes / g_limits.triad_bytes_per_s[threads],
                                          Counter::kIsIterationInvariantRate);
   st.counters["threads"] = threads;
-  (void)rate;
 }
 
 // --- The benchmarks ---
@@ -194,27 +192,6 @@ void bm_batch(benchmark::State& st, std::size_t n, Order order, int threads, OpC
   if (b.nonfinite_count() != 0)
     st.SkipWithError("non-finite vehicles in the benchmark workload");
   set_counters(st, double(n * kEpochs), ops, bytes_per_vstep(order, K::kSamples), b.thread_count());
-}
-
-/// The epoch-major loop with a dynamic schedule (chunk of `chunk` packs), to compare against the engine's
-/// static one: same arithmetic, different work sharing.
-template <class K>
-void bm_batch_dynamic(benchmark::State& st, std::size_t n, int threads, int chunk, OpCounts ops) {
-  VehicleBatch<K> b(initial_states(n), {.threads = threads});
-  const IncrementBlock& in = block_for(n, K::kSamples);
-  // Work items are the engine's groups of packs (advance_packs steps kGroup packs side by side).
-  constexpr std::size_t G = VehicleBatch<K>::kGroup;
-  const std::size_t np = b.packs();
-  const long ng = long((np + G - 1) / G);
-  for (auto _ : st) {
-    for (std::size_t e = 0; e < kEpochs; ++e) {
-#pragma omp parallel for schedule(dynamic, chunk) num_threads(threads)
-      for (long g = 0; g < ng; ++g)
-        b.advance_packs(std::size_t(g) * G, std::min(np, std::size_t(g + 1) * G), in, e, 1);
-    }
-    benchmark::ClobberMemory();
-  }
-  set_counters(st, double(n * kEpochs), ops, bytes_per_vstep(Order::epoch_major, K::kSamples), threads);
 }
 
 void bm_eigen_seed(benchmark::State& st, std::size_t n, OpCounts ops) {
@@ -328,10 +305,17 @@ void register_all(std::map<std::string, std::string>& context) {
           add(std::string("omp/seed/") + (order == Order::epoch_major ? "epoch" : "vehicle") + "_static/" +
                   nname(n) + "/threads:2",
               n == 4096, [n, order, ops](benchmark::State& st) { bm_batch<K>(st, n, order, 2, ops, 1); });
+      // Fine-grained work sharing: the engine's own dynamic schedule with chunks of 1 or 8 groups of packs.
       for (std::size_t n : {std::size_t(512), std::size_t(4096)})
-        for (int chunk : {1, 8})
+        for (int chunk : {1, 8}) {
+          const std::size_t groups =
+              (batch::packs_for(n) + VehicleBatch<K>::kGroup - 1) / VehicleBatch<K>::kGroup;
+          const int per_thread = int(std::max<std::size_t>(1, groups / (2 * std::size_t(chunk))));
           add("omp/seed/epoch_dynamic" + std::to_string(chunk) + "/" + nname(n) + "/threads:2", n == 4096,
-              [n, chunk, ops](benchmark::State& st) { bm_batch_dynamic<K>(st, n, 2, chunk, ops); });
+              [n, per_thread, ops](benchmark::State& st) {
+                bm_batch<K>(st, n, Order::epoch_major, 2, ops, per_thread);
+              });
+        }
     }
   });
 }

@@ -58,18 +58,15 @@ TEST(ReferenceParams, OverridesAndErrors) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message([] { make_motion("nosuch", "", nullptr); }).find("unknown motion 'nosuch'"),
-            std::string::npos);
-  EXPECT_NE(message([] { make_motion("coning", "beta=1deg", nullptr); }).find("no parameter 'beta'"),
-            std::string::npos);
-  EXPECT_NE(message([] { make_motion("coning", "alpha=1m", nullptr); }).find("unknown unit 'm'"),
-            std::string::npos);
-  EXPECT_NE(message([] { make_motion("coning", "alpha", nullptr); }).find("not name=value"),
-            std::string::npos);
-  EXPECT_NE(message([] { make_motion("coning", "alpha=1deg,alpha=2deg", nullptr); }).find("twice"),
-            std::string::npos);
-  EXPECT_NE(message([] { make_motion("stationary", "lat=95deg", nullptr); }).find("outside"),
-            std::string::npos);
+  struct Bad {
+    const char *motion, *params, *says;
+  };
+  for (const Bad& c :
+       {Bad{"nosuch", "", "unknown motion 'nosuch'"}, Bad{"coning", "beta=1deg", "no parameter 'beta'"},
+        Bad{"coning", "alpha=1m", "unknown unit 'm'"}, Bad{"coning", "alpha", "not name=value"},
+        Bad{"coning", "alpha=1deg,alpha=2deg", "twice"}, Bad{"stationary", "lat=95deg", "outside"}})
+    EXPECT_NE(message([&] { make_motion(c.motion, c.params, nullptr); }).find(c.says), std::string::npos)
+        << c.motion << " " << c.params;
   EXPECT_THROW(sample_count(0.5, 10), io::InputError);
   EXPECT_THROW(sample_count(2e6, 10), io::InputError);
   EXPECT_THROW(sample_count(100, 0), io::InputError);

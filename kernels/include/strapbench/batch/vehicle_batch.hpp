@@ -171,10 +171,11 @@ class VehicleBatch {
       for (std::size_t q = p + kGroup; q < std::min(last, p + 2 * kGroup); ++q)
         prefetch_pack(q);
       for (std::size_t g = 0; g < kGroup; ++g) {
-        const double* base = states_.data() + (g < used ? p + g : p) * kPack;
+        const std::size_t pack = g < used ? p + g : p;
+        const double* base = states_.data() + pack * kPack;
         load_pack(s[g], base, stride_);
         bad[g] = Batch::load_aligned(base + std::size_t(fields_) * stride_);
-        src[g] = in.pack_samples(g < used ? p + g : p, first_epoch * kSamples);
+        src[g] = in.pack_samples(pack, first_epoch * kSamples);
       }
       for (std::size_t e = 0; e < epochs; ++e) {
         for (std::size_t g = 0; g < kGroup; ++g) {

@@ -34,7 +34,7 @@ inline void geodetic_from_ecef(const Vec3<T>& r_e, T& lat, T& lon, T& h) {
     lat = atan2(r_e.z + T(wgs84::kE2) * R_N * s, p);
   }
   const auto [s, c] = sin_cos(lat);
-  h = p * c + r_e.z * s - T(wgs84::kA) * sqrt(T(1.0) - T(wgs84::kE2) * s * s);
+  h = p * c + r_e.z * s - T(wgs84::kA) * sqrt(wgs84::w2_from_sin(s));
 }
 
 }  // namespace strapbench

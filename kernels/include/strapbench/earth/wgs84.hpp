@@ -34,11 +34,16 @@ template <class T>
 struct Radii {
   T R_M, R_N;
 };
+/// w² = 1 − e² sin²φ, the denominator of both radii: R_N = a / w, R_M = a (1 − e²) / w³.
+template <class T>
+inline T w2_from_sin(const T& sin_lat) {
+  return T(1.0) - T(kE2) * sin_lat * sin_lat;
+}
 template <class T>
 inline Radii<T> radii_from_sin(const T& sin_lat) {
   using std::sqrt;
   // One division: R_N = a / w and R_M = R_N (1 − e²) / w² share 1 / w (a SIMD divide costs ~8 FMAs).
-  const T w2 = T(1.0) - T(kE2) * sin_lat * sin_lat;  // 1 − e² sin²φ
+  const T w2 = w2_from_sin(sin_lat);
   const T inv_w = T(1.0) / sqrt(w2);
   const T R_N = T(kA) * inv_w;
   return {R_N * T(1.0 - kE2) * (inv_w * inv_w), R_N};

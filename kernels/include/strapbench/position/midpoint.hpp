@@ -27,7 +27,7 @@ inline Geodetic<T> midpoint(const Geodetic<T>& p, const Vec3<T>& v_prev, const V
   const T lat_bar = T(0.5) * (lat + p.lat);
   const auto [s, c] = sin_cos(lat_bar);
   // (R_N + h̄) cos φ̄ = (a + h̄ w) cos φ̄ / w with w = √(1 − e² sin²φ̄), R_N = a / w: one division, not two.
-  const T w = sqrt(T(1.0) - T(wgs84::kE2) * s * s);
+  const T w = sqrt(wgs84::w2_from_sin(s));
   const T lon = p.lon + v_bar.y * dt * w / ((T(wgs84::kA) + h_bar * w) * c);
   return {lat, lon, h};
 }
