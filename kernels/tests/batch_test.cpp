@@ -1,6 +1,7 @@
 // The batch engine against the scalar path, for every catalogue kernel: same numbers (to 1e-12, the
 // scalar path uses libm's sin/cos, the batch xsimd's), both execution orders, N with tails, 1 and 2 threads;
 // bit-identical results whatever the thread count, order or partition of N; lane isolation.
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -169,6 +170,72 @@ TEST(Batch, CorruptVehiclesDisturbNoOtherAndAreReported) {
       // A replaced state clears the record.
       dirty.set_state(3, init[3]);
       EXPECT_FALSE(dirty.nonfinite()[3]);
+    }
+  });
+}
+
+// The non-finite record's definition, checked the slow way: every increment as it is consumed and every
+// state value after every step, one vehicle at a time with T = double.
+template <class K>
+std::vector<bool> stepwise_nonfinite(const std::vector<NavState<double>>& init,
+                                     const batch::IncrementBlock& in) {
+  const auto finite = [](auto x) {
+    bool ok = true;
+    x.for_each_field([&](double& v) { ok = ok && std::isfinite(v); });
+    return ok;
+  };
+  std::vector<bool> bad;
+  for (std::size_t i = 0; i < init.size(); ++i) {
+    NavState<double> s = init[i];
+    bool b = !finite(s);
+    for (std::size_t e = 0; e < in.epochs(); ++e) {
+      std::array<Increment<double>, K::kSamples> m;
+      for (int k = 0; k < K::kSamples; ++k) {
+        m[k] = in.get(i, e * K::kSamples + std::size_t(k));
+        b = b || !finite(m[k]);
+      }
+      K::template step<double>(s, std::span<const Increment<double>, K::kSamples>(m));
+      b = b || !finite(s);
+    }
+    bad.push_back(b);
+  }
+  return bad;
+}
+
+TEST(Batch, NonfiniteRecordEqualsAStepByStepCheck) {
+  // The engine checks increments as they come and states at the end of each block, not after every step
+  // (vehicle_batch.hpp says why that is the same): here vehicles go bad in every way we know of, including
+  // finite values that overflow inside a block and a NaN in a history field the first step overwrites.
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for_each_kernel([&]<class K>() {
+    constexpr std::size_t n = 24, epochs = 30;
+    std::vector<NavState<double>> init;
+    for (std::size_t i = 0; i < n; ++i)
+      init.push_back(vehicle_initial(i));
+    init[1].dtheta_prev.x = nan;
+    init[4].h = 1e306;
+    init[7].v_n.y = 1e305;
+    auto in = make_block<K>(n, epochs);
+    const auto corrupt = [&](std::size_t v, std::size_t k, auto edit) {
+      Increment<double> m = in.get(v, k);
+      edit(m);
+      in.set(v, k, m);
+    };
+    corrupt(6, 5, [&](Increment<double>& m) { m.dtheta.y = nan; });
+    corrupt(9, 11, [&](Increment<double>& m) { m.dvel.x = inf; });
+    corrupt(12, 7, [&](Increment<double>& m) { m.dvel.z = 1e300; });
+    corrupt(15, 3, [&](Increment<double>& m) { m.dtheta.x = 1e200; });
+    corrupt(18, 9, [&](Increment<double>& m) { m.dt = 0.0; });
+    corrupt(20, 13, [&](Increment<double>& m) { m.dt = 1e-310; });
+    corrupt(22, in.samples() - 1, [&](Increment<double>& m) { m.dvel.y = -inf; });
+    const std::vector<bool> want = stepwise_nonfinite<K>(init, in);
+    EXPECT_TRUE(want[1] && want[6] && want[9] && want[22]) << K::kInfo.name;
+    for (Order order : {Order::vehicle_major, Order::epoch_major}) {
+      VehicleBatch<K> b(init, {.threads = 2, .min_packs_per_thread = 1});
+      b.run(in, order);
+      const std::vector<bool> got = b.nonfinite();
+      for (std::size_t i = 0; i < n; ++i)
+        EXPECT_EQ(got[i], want[i]) << K::kInfo.name << " vehicle " << i << " order " << int(order);
     }
   });
 }

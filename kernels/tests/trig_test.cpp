@@ -116,16 +116,50 @@ TEST(HalfSincCosSeries, MatchesTheClosedFormUpToAFullTurn) {
   EXPECT_EQ(half_sinc_cos_series(0.0).second, 1.0);
 }
 
+TEST(HalfSincCosSeriesSmall, AsAccurateAsTheFullSeriesUpToOneRadian) {
+  // Eight terms each: the first dropped terms are < 7.3e-19 at 1 rad, so what remains is the rounding of
+  // the evaluation, the same as the full series' there (measured 8.1e-17 sinc, 1.7e-16 cos, ~1.5 ulp,
+  // for both). Beyond its domain the truncation shows, as its comment says (4.8e-14 at 2 rad).
+  double small[2] = {0, 0}, full[2] = {0, 0};
+  for (int i = 0; i <= 100000; ++i) {
+    const double x = i / 100000.0;
+    const long double xl = x;
+    const long double sinc = x == 0 ? 0.5L : std::sin(xl / 2) / xl, cos = std::cos(xl / 2);
+    const auto [s, c] = half_sinc_cos_series_small(x * x);
+    const auto [sf, cf] = half_sinc_cos_series(x * x);
+    small[0] = std::max(small[0], double(std::abs(s - sinc)));
+    small[1] = std::max(small[1], double(std::abs(c - cos)));
+    full[0] = std::max(full[0], double(std::abs(sf - sinc)));
+    full[1] = std::max(full[1], double(std::abs(cf - cos)));
+  }
+  std::printf(
+      "[ measured ] to 1 rad, half_sinc_cos_series_small: %.3g (sinc), %.3g (cos); full: %.3g, %.3g\n",
+      small[0], small[1], full[0], full[1]);
+  EXPECT_LE(small[0], full[0]);
+  EXPECT_LE(small[1], full[1]);
+  EXPECT_LT(small[0], 1e-16);  // 1.8 ulp of sinc (in [0.48, 0.5])
+  EXPECT_LT(small[1], 2e-16);  // 1.8 ulp of cos (in [0.88, 1])
+  const double err2 = double(std::abs(half_sinc_cos_series_small(4.0).second - std::cos(1.0L)));
+  EXPECT_GT(err2, 1e-14);  // the truncation is real beyond 1 rad: the domain is not a formality
+  EXPECT_LT(err2, 1e-13);
+  EXPECT_EQ(half_sinc_cos_series_small(0.0).first, 0.5);
+  EXPECT_EQ(half_sinc_cos_series_small(0.0).second, 1.0);
+}
+
 TEST(HalfSincCosSeries, BatchLanesAreTheScalarResultBitForBit) {
   alignas(64) double in[kLanes<Batch>];
   for (std::size_t i = 0; i < kLanes<Batch>; ++i)
     in[i] = 0.37 * double(i * i);
   in[1] = std::numeric_limits<double>::quiet_NaN();
   const auto [s, c] = half_sinc_cos_series(Batch::load_aligned(in));
+  const auto [ss, cs] = half_sinc_cos_series_small(Batch::load_aligned(in));
   for (std::size_t i = 0; i < kLanes<Batch>; ++i) {
     const auto [s1, c1] = half_sinc_cos_series(in[i]);
     EXPECT_TRUE(same_bits(lane_get(s, i), s1)) << i;
     EXPECT_TRUE(same_bits(lane_get(c, i), c1)) << i;
+    const auto [ss1, cs1] = half_sinc_cos_series_small(in[i]);
+    EXPECT_TRUE(same_bits(lane_get(ss, i), ss1)) << i;
+    EXPECT_TRUE(same_bits(lane_get(cs, i), cs1)) << i;
   }
 }
 

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <vector>
 
@@ -116,20 +118,31 @@ inline void store_lane(S s, double* base, std::size_t stride) {
   s.for_each_field([&](double& v) { base[stride * j++] = v; });
 }
 
-/// Zero for a finite state, NaN once any of its values is NaN or ±Inf: added into a sticky per-lane word
-/// after every step, it records non-finite vehicles without a branch or a mask extraction. (A sum of
-/// finite values overflows only beyond 1e307, where the state is meaningless anyway.)
-/// Summed into 8 partial sums, not one: a serial chain of 37 adds after the last state value would hold
-/// retirement for ~110 cycles every step while the next step fills the reorder buffer.
-template <class S>
-inline Batch nonfinite_probe(S& s) {
+/// Zero for finite values, NaN once any of them is NaN or ±Inf: added into a sticky per-lane word, it
+/// records non-finite vehicles without a branch or a mask extraction. (A sum of finite values overflows
+/// only beyond 1e307, where a navigation state or IMU sample is meaningless anyway.)
+/// Summed into 8 partial sums, not one chain: a serial chain of 37 adds after the last state value would
+/// hold retirement for ~110 cycles while the next step fills the reorder buffer.
+template <class... S>
+inline Batch nonfinite_probe(S&... s) {
   std::array<Batch, 8> acc;
-  acc.fill(Batch(0.0));
   std::size_t i = 0;
-  s.for_each_field([&](Batch& v) { acc[i++ % acc.size()] += v; });
+  const auto add = [&](Batch& v) {
+    acc[i % acc.size()] = i < acc.size() ? v : acc[i % acc.size()] + v;
+    ++i;
+  };
+  (s.for_each_field(add), ...);
+  for (; i < acc.size(); ++i)
+    acc[i] = Batch(0.0);
   return (((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]))) * Batch(0.0);
 }
-
+/// The same test for one vehicle's values: 0.0 or NaN, for the sticky word.
+template <class S>
+inline double nonfinite_word(S s) {
+  bool finite = true;
+  s.for_each_field([&](double& v) { finite = finite && std::isfinite(v); });
+  return finite ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+}
 /// What padding lanes (and increments never set) hold: a vehicle resting at the equator, body axes on NED,
 /// fed the exact 100 Hz increments of rest. It stays put to rounding for as long as it runs, so padding
 /// never produces NaN, Inf or subnormals, whatever the kernel and however long the run.

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstddef>
 #include <span>
+#include <tuple>
 #include <vector>
 
 #ifdef _OPENMP
@@ -62,10 +63,11 @@ class VehicleBatch {
         opt_(opt),
         states_((std::size_t(fields_) + 1) * stride_) {
     const NavState<double> rest = resting_state();
-    for (std::size_t i = 0; i < stride_; ++i)
-      store_lane(i < n_ ? initial[i] : rest, states_.data() + i, stride_);
-    for (std::size_t i = 0; i < stride_; ++i)
-      poison()[i] = 0.0;
+    for (std::size_t i = 0; i < stride_; ++i) {
+      const NavState<double>& s = i < n_ ? initial[i] : rest;
+      store_lane(s, states_.data() + i, stride_);
+      poison()[i] = nonfinite_word(s);
+    }
   }
   /// N copies of one initial state.
   VehicleBatch(std::size_t n, const NavState<double>& initial, BatchOptions opt = {})
@@ -104,14 +106,23 @@ class VehicleBatch {
       out[i] = state(i);
     return out;
   }
-  /// Replaces one vehicle's state (and clears its non-finite record).
+  /// Replaces one vehicle's state, and its non-finite record with whether this state is finite.
   void set_state(std::size_t i, const NavState<double>& s) {
     assert(i < n_);
     store_lane(s, states_.data() + i, stride_);
-    poison()[i] = 0.0;
+    poison()[i] = nonfinite_word(s);
   }
 
-  /// Per vehicle: did any state value become NaN or ±Inf at any step so far (sticky)?
+  /// Per vehicle, sticky: was it given a non-finite value (NaN or ±Inf: in its initial or set state, or in
+  /// an increment it consumed), or did its state become one at any step so far?
+  ///
+  /// Checked where such a value can enter: states as they are set, every increment as a step consumes it,
+  /// and the whole state at the end of each step() or run() (each group's block of epochs). A state that
+  /// becomes non-finite inside a block by overflow stays so to the block's end, because NaN and Inf are
+  /// absorbing in the updates that carry it (q ⊗ p and its normalization, v + Δv, φ + Δφ, ...; the history
+  /// fields are copies of those or of increments), so this records the same vehicles as a check of every
+  /// state after every step (batch_test compares the two for every kernel) at a fifth of the cost: 7 adds
+  /// per seed step for its one sample instead of 37 for its state.
   std::vector<bool> nonfinite() const {
     std::vector<bool> out(n_);
     for (std::size_t i = 0; i < n_; ++i)
@@ -185,13 +196,14 @@ class VehicleBatch {
             load_pack(m[g][k], src[g], kPack);
         }
         for (std::size_t g = 0; g < kGroup; ++g) {
+          bad[g] += std::apply([](auto&... x) { return nonfinite_probe(x...); }, m[g]);
           K::template step<Batch>(s[g], std::span<const Increment<Batch>, kSamples>(m[g]));
-          bad[g] += nonfinite_probe(s[g]);
         }
       }
       for (std::size_t g = 0; g < used; ++g) {
         double* base = states_.data() + (p + g) * kPack;
         store_pack(s[g], base, stride_);
+        bad[g] += nonfinite_probe(s[g]);
         bad[g].store_aligned(base + std::size_t(fields_) * stride_);
       }
     }

@@ -51,6 +51,12 @@ inline Quat<T> quat_from_rotvec_series(const Vec3<T>& phi) {
   const auto [s, c] = half_sinc_cos_series(norm2(phi));
   return {c, s * phi.x, s * phi.y, s * phi.z};
 }
+/// The same for a rotation of at most 1 rad (half_sinc_cos_series_small): the navigation frame's ζ.
+template <class T>
+inline Quat<T> quat_from_small_rotvec_series(const Vec3<T>& zeta) {
+  const auto [s, c] = half_sinc_cos_series_small(norm2(zeta));
+  return {c, s * zeta.x, s * zeta.y, s * zeta.z};
+}
 /// The DCM of a unit quaternion: C_ab from q_ab (v_b = C_ab v_a).
 template <class T>
 inline Mat3<T> dcm_from_quat(const Quat<T>& q) {

@@ -174,15 +174,32 @@ inline constexpr std::array<double, L> kInverseFactorialsEveryOther = [] {
 }();
 
 /// sin(x/2)/x and cos(x/2) from x², by their Taylor series alone: sin y / y = Σ (−y²)^k / (2k+1)!,
-/// cos y = Σ (−y²)^k / (2k)!, y = x/2, to k = 15 and 16 (Estrin's scheme). No square root, division or
-/// sin_cos, and smooth through x = 0. Within a few ulps for |x| ≤ 2π, where the first dropped term is below
-/// 3e-20; beyond, the truncation error grows (5e-12 at 4π). Meant for one update's rotation vector, which
-/// no IMU turns through a full circle; half_sinc_cos serves any angle.
+/// cos y = Σ (−y²)^k / (2k)!, y = x/2, kSin and kCos terms (Estrin's scheme). No square root, division or
+/// sin_cos, and smooth through x = 0. The first dropped terms are y^(2 kSin) / (2 kSin + 1)! and
+/// y^(2 kCos) / (2 kCos)!; the two instances below are the ones the kernels use.
+template <std::size_t kSin, std::size_t kCos, class T>
+inline std::pair<T, T> half_sinc_cos_taylor(const T& x2) {
+  const T u = T(-0.25) * x2;  // −y²
+  return {T(0.5) * estrin(kInverseFactorialsEveryOther<1, kSin>, u),
+          estrin(kInverseFactorialsEveryOther<0, kCos>, u)};
+}
+
+/// The series to k = 15 and 16: within a few ulps for |x| ≤ 2π, where the first dropped term is below
+/// 3e-20; beyond, the truncation error grows (5e-12 at 4π). Meant for one update's body rotation vector ϕ,
+/// which no IMU turns through a full circle; half_sinc_cos serves any angle.
 template <class T>
 inline std::pair<T, T> half_sinc_cos_series(const T& x2) {
-  const T u = T(-0.25) * x2;  // −y²
-  return {T(0.5) * estrin(kInverseFactorialsEveryOther<1, 16>, u),
-          estrin(kInverseFactorialsEveryOther<0, 17>, u)};
+  return half_sinc_cos_taylor<16, 17>(x2);
+}
+
+/// The series to k = 7 (eight terms each, three Estrin levels instead of five): exact to rounding for
+/// |x| ≤ 1 rad, where the first dropped terms are below 5e-20 and 7.3e-19; 4.8e-14 at 2 rad. Meant for the
+/// navigation frame's rotation over one update, ζ = ω_in^n Δt: Earth rate plus transport rate, which stays
+/// below 0.01 rad even for a 1 s update at orbital speed at 80° latitude (it grows as tan φ only at the
+/// poles, where the latitude kernels are singular anyway).
+template <class T>
+inline std::pair<T, T> half_sinc_cos_series_small(const T& x2) {
+  return half_sinc_cos_taylor<8, 8>(x2);
 }
 
 }  // namespace strapbench
