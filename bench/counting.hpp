@@ -96,6 +96,7 @@ class Counted {
   friend Counted min(Counted a, Counted b) { return ++g_ops.add, Counted(std::fmin(a.v, b.v)); }
   friend Counted max(Counted a, Counted b) { return ++g_ops.add, Counted(std::fmax(a.v, b.v)); }
   friend Counted floor(Counted a) { return ++g_ops.add, Counted(std::floor(a.v)); }
+  friend bool bit_set(Counted a, int bit) { return ++g_ops.add, strapbench::bit_set(a.v, bit); }
   friend Counted round(Counted a) { return ++g_ops.add, Counted(std::round(a.v)); }
   friend Counted nearbyint(Counted a) { return ++g_ops.add, Counted(std::nearbyint(a.v)); }
   friend Counted copysign(Counted a, Counted b) { return ++g_ops.add, Counted(std::copysign(a.v, b.v)); }

@@ -8,8 +8,10 @@
 // only where both sides give every lane the same bits (a fast path, as in sin_cos).
 #pragma once
 
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 #include <utility>
 
@@ -65,6 +67,18 @@ inline xsimd::batch<double, A> mul_add(const xsimd::batch<double, A>& a, const x
     // Fused on FMA3 architectures (xsimd's own kernel). Without hardware FMA this is x·y + z, and lanes
     // may then differ in the last bit from the scalar std::fma (done in software).
     return xsimd::fma(a, b, c);
+}
+
+// --- bit_set: is bit `bit` of a double's representation set (its last mantissa bits hold an integer n
+// once 1.5·2^52 is added to n: sin_cos reads its quadrant so, without a floor or an integer conversion). ---
+inline bool bit_set(double x, int bit) {
+  return ((std::bit_cast<std::uint64_t>(x) >> bit) & 1u) != 0;
+}
+template <class A>
+inline xsimd::batch_bool<double, A> bit_set(const xsimd::batch<double, A>& x, int bit) {
+  using I = xsimd::batch<std::int64_t, A>;
+  const I b = xsimd::bitwise_cast<I>(x) & I(std::int64_t(1) << bit);
+  return xsimd::bool_cast(b != I(std::int64_t(0)));
 }
 
 // --- all_lanes: is a mask true in every lane (for a uniform fast path that gives the same bits). ---

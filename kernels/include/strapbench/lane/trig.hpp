@@ -26,6 +26,7 @@ namespace strapbench {
 
 namespace trig_detail {
 inline constexpr double k2OverPi = 0.6366197723675814;
+inline constexpr double kRoundToInteger = 6755399441055744.0;  // 1.5·2^52
 // π/2 = kPio2Hi + kPio2Mid + kPio2Lo to about 2^−163 (each the double nearest to what remains).
 inline constexpr double kPio2Hi = 1.5707963267948966;       // 0x1.921fb54442d18p+0
 inline constexpr double kPio2Mid = 6.123233995736766e-17;   // 0x1.1a62633145c07p-54
@@ -79,31 +80,31 @@ inline std::pair<T, T> sin_cos_kernel(const T& r) {
   return {s, w + mul_add(z * z, pc, (T(1.0) - w) - hz)};
 }
 
-/// {sin x, cos x} for any lane type with mul_add, floor, comparisons and select (double, Batch, bench's
+/// {sin x, cos x} for any lane type with mul_add, bit_set, comparisons and select (double, Batch, bench's
 /// counting type), always through the argument reduction: no branch at all.
 template <class T>
 inline std::pair<T, T> sin_cos_reduced(const T& x) {
   using namespace trig_detail;
-  using std::floor;
-  const T n = floor(mul_add(x, T(k2OverPi), T(0.5)));
+  // t = x·2/π + 1.5·2^52 rounds x·2/π to the nearest integer n and leaves n (two's complement) in t's last
+  // mantissa bits, so n mod 4 is two bit tests: no floor, no integer conversion (exact for |n| < 2^51).
+  const T t = mul_add(x, T(k2OverPi), T(kRoundToInteger));
+  const T n = t - T(kRoundToInteger);
   // Fused multiply-adds spelled out (mul_add), not left to contraction, so that every instantiation rounds
   // alike and the reduction keeps the bits of n·π/2 that a separate product would round away.
   const T r = mul_add(-n, T(kPio2Lo), mul_add(-n, T(kPio2Mid), mul_add(-n, T(kPio2Hi), x)));
   const auto [s, c] = sin_cos_kernel(r);
   // Quadrant q = n mod 4: sin x = (s, c, −s, −c)[q], cos x = (c, −s, −c, s)[q].
-  const T q = n - T(4.0) * floor(T(0.25) * n);
-  const auto odd = q - T(2.0) * floor(T(0.5) * q) != T(0.0);
-  const auto sin_negative = q >= T(2.0);
-  const auto cos_negative = (q == T(1.0)) | (q == T(2.0));
+  const auto odd = bit_set(t, 0), sin_negative = bit_set(t, 1);
+  const auto cos_negative = odd != sin_negative;  // q = 1 or 2
   const T sin_abs = select(odd, c, s), cos_abs = select(odd, s, c);
   return {select(sin_negative, -sin_abs, sin_abs), select(cos_negative, -cos_abs, cos_abs)};
 }
 
 /// The same bits, sooner when every lane is small. Where all lanes have |x| ≤ 0.78 (< π/4 by a margin that
-/// keeps n = 0 through the rounding of x·2/π + ½), the reduction returns r = x and q = 0 exactly
-/// (−0·π/2 + x = x), so skipping it changes nothing but the time: the branch depends on the neighbours, no
-/// lane's value does (trig_test checks mixed packs against single values bit for bit). Every update's ϕ/2
-/// and ζ/2 take it.
+/// keeps n = 0 through the rounding of x·2/π to an integer), the reduction returns r = x and q = 0 exactly
+/// (t = 1.5·2^52 exactly, −0·π/2 + x = x), so skipping it changes nothing but the time: the branch depends on
+/// the neighbours, no lane's value does (trig_test checks mixed packs against single values bit for bit).
+/// Every update's ϕ/2 and ζ/2 take it.
 template <class T>
 inline std::pair<T, T> sin_cos_lanes(const T& x) {
   using std::abs;
