@@ -136,13 +136,14 @@ class VehicleBatch {
     return c;
   }
 
-  /// Packs advance in groups of two, stepped one after the other within each epoch: the two steps are
-  /// independent, so the out-of-order core overlaps the end of one with the start of the other (a step is
-  /// one long dependency chain), and the group's states sit in small arrays in L1 rather than in the
-  /// registers the flattened step would spill anyway. Measured (the engine alone, seed, N = 64, one thread):
-  /// 72 vs 56 M vehicle-steps/s for one pack at a time; four packs, or two unrolled into one block, no
-  /// better.
-  static constexpr std::size_t kGroup = 2;
+  /// Packs per group: a group's packs are stepped one after the other within each epoch, their states in
+  /// small arrays in L1. Two packs (independent steps the out-of-order core could overlap) paid when every
+  /// step ended in a 37-add non-finite probe and Horner-deep polynomials: 72 vs 56 M vehicle-steps/s, the
+  /// engine alone at N = 64. Since the probe moved to block ends and the polynomials to Estrin's scheme, one
+  /// pack at a time is faster, measured in alternating rounds in one process (seed, one thread, the bench
+  /// workload): 1.03-1.05x at N = 64 to 4096, 1.13-1.22x at N = 10^6 (half the prefetches in flight at a
+  /// group change); three or four packs 0.90-1.08x. The loop stays general in kGroup for the next change.
+  static constexpr std::size_t kGroup = 1;
 
   /// Advances packs [first, last) through `epochs` updates from epoch `first_epoch` on, kGroup packs at a
   /// time (their states stay in L1 over the epochs). This is what each thread runs on its share.
