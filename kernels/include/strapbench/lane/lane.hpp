@@ -26,6 +26,16 @@
 #define STRAPBENCH_FLATTEN [[gnu::flatten]]
 #endif
 
+/// `#pragma GCC unroll n` for the short fixed-trip loops of the polynomial schemes; dropped under
+/// AddressSanitizer too, whose instrumentation keeps GCC from unrolling them (it then warns "ignoring loop
+/// annotation" for every instantiation).
+#if defined(__SANITIZE_ADDRESS__)
+#define STRAPBENCH_UNROLL(n)
+#else
+#define STRAPBENCH_PRAGMA(x) _Pragma(#x)
+#define STRAPBENCH_UNROLL(n) STRAPBENCH_PRAGMA(GCC unroll n)
+#endif
+
 namespace strapbench {
 
 /// The SIMD lane type used by the batch paths: 8 doubles with AVX-512, 4 with AVX2.

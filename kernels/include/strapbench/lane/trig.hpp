@@ -48,14 +48,14 @@ inline constexpr double kC1 = 4.16666666666666019037e-02, kC2 = -1.3888888888874
 template <class T, std::size_t L>
 inline T estrin(const std::array<double, L>& c, const T& u) {
   std::array<T, (L + 1) / 2> p;
-#pragma GCC unroll 16
+  STRAPBENCH_UNROLL(16)
   for (std::size_t i = 0; i < p.size(); ++i)
     p[i] = 2 * i + 1 < L ? mul_add(T(c[2 * i + 1]), u, T(c[2 * i])) : T(c[2 * i]);
   T x = u * u;
   std::size_t n = p.size();
-#pragma GCC unroll 8
+  STRAPBENCH_UNROLL(8)
   while (n > 1) {
-#pragma GCC unroll 16
+    STRAPBENCH_UNROLL(16)
     for (std::size_t i = 0; i < n / 2; ++i)
       p[i] = mul_add(p[2 * i + 1], x, p[2 * i]);
     if (n % 2 == 1)
