@@ -299,7 +299,7 @@ void register_all(std::map<std::string, std::string>& context) {
       for (std::size_t n : {std::size_t(4096), std::size_t(1000000)})
         add("eigen/seed/" + nname(n), n == 4096,
             [n, ops](benchmark::State& st) { bm_eigen_seed(st, n, ops); });
-      // The engine's default (dynamic, 8 chunks per thread) against one equal static range per thread.
+      // The engine's default (guided) against one equal static range per thread.
       for (Order order : {Order::epoch_major, Order::vehicle_major})
         for (std::size_t n : {std::size_t(4096), std::size_t(1000000)})
           add(std::string("omp/seed/") + (order == Order::epoch_major ? "epoch" : "vehicle") + "_static/" +

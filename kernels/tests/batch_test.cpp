@@ -75,12 +75,14 @@ std::vector<NavState<double>> scalar_run(std::size_t n, std::size_t epochs) {
 }
 
 template <class K>
-std::vector<NavState<double>> batch_run(std::size_t n, std::size_t epochs, Order order, int threads) {
+std::vector<NavState<double>> batch_run(std::size_t n, std::size_t epochs, Order order, int threads,
+                                        int chunks_per_thread = 0) {
   std::vector<NavState<double>> init;
   for (std::size_t i = 0; i < n; ++i)
     init.push_back(vehicle_initial(i));
   // min_packs_per_thread = 1: really use two threads even for small N.
-  VehicleBatch<K> b(init, {.threads = threads, .min_packs_per_thread = 1});
+  VehicleBatch<K> b(init,
+                    {.threads = threads, .min_packs_per_thread = 1, .chunks_per_thread = chunks_per_thread});
   b.run(make_block<K>(n, epochs), order);
   EXPECT_EQ(b.nonfinite_count(), 0u) << K::kInfo.name;
   return b.states();
@@ -115,11 +117,12 @@ TEST(Batch, BitIdenticalAcrossThreadsOrdersAndPartitions) {
     constexpr std::size_t n = 1000, epochs = 8;
     const std::vector<double> ref = flatten(batch_run<K>(n, epochs, Order::vehicle_major, 1));
     for (Order order : {Order::epoch_major, Order::vehicle_major})
-      for (int threads : {1, 2, 3}) {
-        const std::vector<double> got = flatten(batch_run<K>(n, epochs, order, threads));
-        EXPECT_EQ(std::memcmp(got.data(), ref.data(), ref.size() * sizeof(double)), 0)
-            << K::kInfo.name << " threads=" << threads << " order=" << int(order);
-      }
+      for (int threads : {1, 2, 3})
+        for (int chunks : {0, 1, 8}) {  // guided, one range per thread, 8 dynamic chunks per thread
+          const std::vector<double> got = flatten(batch_run<K>(n, epochs, order, threads, chunks));
+          EXPECT_EQ(std::memcmp(got.data(), ref.data(), ref.size() * sizeof(double)), 0)
+              << K::kInfo.name << " threads=" << threads << " chunks=" << chunks << " order=" << int(order);
+        }
     // A different partition: vehicles 403..413 alone, in other lanes of other packs than in the batch of
     // 1000.
     constexpr std::size_t first = 403, m = 11;

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <cstddef>
@@ -45,9 +46,11 @@ struct BatchOptions {
   /// Fewer packs than this per thread run on one thread: a fork/join costs microseconds, a pack-step about
   /// 0.15 µs, so tiny batches are faster alone (and the results are the same either way).
   int min_packs_per_thread = 16;
-  /// Work is handed to threads in this many chunks per thread, dynamically (1: one equal range each). The
-  /// results are the same bits whatever the choice; only the balance between unequal cores changes.
-  int chunks_per_thread = 8;
+  /// How packs are shared out. 0 (or less): guided, each thread taking a contiguous run of half its share of
+  /// what remains, down to a single group (few grabs, and the last ones small, so threads finish together).
+  /// k >= 1: k equal chunks per thread, handed out dynamically (1: one equal range each). The results are
+  /// the same bits whatever the choice; only the balance between unequal cores changes.
+  int chunks_per_thread = 0;
 };
 
 template <class K>
@@ -237,13 +240,32 @@ class VehicleBatch {
       advance_packs(0, np, in, first_epoch, epochs);
       return;
     }
-    // Contiguous chunks of whole groups, chunks_per_thread per thread, handed out dynamically: every pack
-    // costs the same, but the cores of a shared machine do not run at the same speed (a neighbour on the
-    // sibling hyperthread, an interrupt), and with equal static ranges the slowest core sets the time.
-    // A handful of chunks per thread costs a few atomics per run and lets the faster core take more.
+    // Contiguous runs of whole groups, handed out as threads ask: every pack costs the same, but the cores
+    // of a shared machine do not run at the same speed (a neighbour, an interrupt, a thread woken later),
+    // and with equal static ranges the slowest core sets the time.
     const std::size_t groups = (np + kGroup - 1) / kGroup;
-    const std::size_t per_chunk = std::max<std::size_t>(
-        1, groups / (std::size_t(threads) * std::size_t(std::max(1, opt_.chunks_per_thread))));
+    if (opt_.chunks_per_thread <= 0) {
+      // Guided: each grab takes half the asking thread's share of what remains, so the first runs are long
+      // (a few atomics per call) and the last ones a group or two, and no thread waits long at the end.
+      // Measured, seed, vehicle-major, 2 threads, alternating rounds in one process: 1.04-1.07x the
+      // 8-chunks-per-thread schedule at N = 4096 and 1.00-1.02x at N = 10^6.
+      std::atomic<std::size_t> next{0};
+#pragma omp parallel num_threads(threads)
+      for (;;) {
+        std::size_t lo = next.load(std::memory_order_relaxed), take = 0;
+        do {
+          if (lo >= groups)
+            break;
+          take = std::max<std::size_t>(1, (groups - lo) / (2 * std::size_t(threads)));
+        } while (!next.compare_exchange_weak(lo, lo + take, std::memory_order_relaxed));
+        if (lo >= groups)
+          break;
+        advance_packs(lo * kGroup, std::min(np, (lo + take) * kGroup), in, first_epoch, epochs);
+      }
+      return;
+    }
+    const std::size_t per_chunk =
+        std::max<std::size_t>(1, groups / (std::size_t(threads) * std::size_t(opt_.chunks_per_thread)));
     const long chunks = long((groups + per_chunk - 1) / per_chunk);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (long c = 0; c < chunks; ++c) {
