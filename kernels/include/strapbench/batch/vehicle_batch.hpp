@@ -144,8 +144,9 @@ class VehicleBatch {
   /// step ended in a 37-add non-finite probe and Horner-deep polynomials: 72 vs 56 M vehicle-steps/s, the
   /// engine alone at N = 64. Since the probe moved to block ends and the polynomials to Estrin's scheme, one
   /// pack at a time is faster, measured in alternating rounds in one process (seed, one thread, the bench
-  /// workload): 1.03-1.05x at N = 64 to 4096, 1.13-1.22x at N = 10^6 (half the prefetches in flight at a
-  /// group change); three or four packs 0.90-1.08x. The loop stays general in kGroup for the next change.
+  /// workload): 1.03-1.05x at N = 64 to 4096, 1.13-1.22x at N = 10^6 (with half the prefetches in flight at a
+  /// group change, presumably why); three or four packs 0.90-1.08x. The loop stays general in kGroup for the
+  /// next change.
   static constexpr std::size_t kGroup = 1;
 
   /// Advances packs [first, last) through `epochs` updates from epoch `first_epoch` on, kGroup packs at a
