@@ -305,12 +305,11 @@ void register_all(std::map<std::string, std::string>& context) {
           add(std::string("omp/seed/") + (order == Order::epoch_major ? "epoch" : "vehicle") + "_static/" +
                   nname(n) + "/threads:2",
               n == 4096, [n, order, ops](benchmark::State& st) { bm_batch<K>(st, n, order, 2, ops, 1); });
-      // Fine-grained work sharing: the engine's own dynamic schedule with chunks of 1 or 8 groups of packs.
+      // Fine-grained work sharing: the engine's own dynamic schedule with chunks of 1 or 8 packs.
       for (std::size_t n : {std::size_t(512), std::size_t(4096)})
         for (int chunk : {1, 8}) {
-          const std::size_t groups =
-              (batch::packs_for(n) + VehicleBatch<K>::kGroup - 1) / VehicleBatch<K>::kGroup;
-          const int per_thread = int(std::max<std::size_t>(1, groups / (2 * std::size_t(chunk))));
+          const int per_thread =
+              int(std::max<std::size_t>(1, batch::packs_for(n) / (2 * std::size_t(chunk))));
           add("omp/seed/epoch_dynamic" + std::to_string(chunk) + "/" + nname(n) + "/threads:2", n == 4096,
               [n, per_thread, ops](benchmark::State& st) {
                 bm_batch<K>(st, n, Order::epoch_major, 2, ops, per_thread);

@@ -47,7 +47,7 @@ struct BatchOptions {
   /// 0.15 µs, so tiny batches are faster alone (and the results are the same either way).
   int min_packs_per_thread = 16;
   /// How packs are shared out. 0 (or less): guided, each thread taking a contiguous run of half its share of
-  /// what remains, down to a single group (few grabs, and the last ones small, so threads finish together).
+  /// what remains, down to a single pack (few grabs, and the last ones small, so threads finish together).
   /// k >= 1: k equal chunks per thread, handed out dynamically (1: one equal range each). The results are
   /// the same bits whatever the choice; only the balance between unequal cores changes.
   int chunks_per_thread = 0;
@@ -120,7 +120,7 @@ class VehicleBatch {
   /// an increment it consumed), or did its state become one at any step so far?
   ///
   /// Checked where such a value can enter: states as they are set, every increment as a step consumes it,
-  /// and the whole state at the end of each step() or run() (each group's block of epochs). A state that
+  /// and the whole state at the end of each step() or run() (each pack's block of epochs). A state that
   /// becomes non-finite inside a block by overflow stays so to the block's end, because NaN and Inf are
   /// absorbing in the updates that carry it (q ⊗ p and its normalization, v + Δv, φ + Δφ, ...; the history
   /// fields are copies of those or of increments), so this records the same vehicles as a check of every
@@ -139,78 +139,55 @@ class VehicleBatch {
     return c;
   }
 
-  /// Packs per group: a group's packs are stepped one after the other within each epoch, their states in
-  /// small arrays in L1. Two packs (independent steps the out-of-order core could overlap) paid when every
-  /// step ended in a 37-add non-finite probe and Horner-deep polynomials: 72 vs 56 M vehicle-steps/s, the
-  /// engine alone at N = 64. Since the probe moved to block ends and the polynomials to Estrin's scheme, one
-  /// pack at a time is faster, measured in alternating rounds in one process (seed, one thread, the bench
-  /// workload): 1.03-1.05x at N = 64 to 4096, 1.13-1.22x at N = 10^6 (with half the prefetches in flight at a
-  /// group change, presumably why); three or four packs 0.90-1.08x. The loop stays general in kGroup for the
-  /// next change.
-  static constexpr std::size_t kGroup = 1;
-
-  /// Advances packs [first, last) through `epochs` updates from epoch `first_epoch` on, kGroup packs at a
-  /// time (their states stay in L1 over the epochs). This is what each thread runs on its share.
-  /// A group past `last` repeats its first pack in the empty slot and does not store it: a pack's
-  /// arithmetic never depends on its slot or its partner, so results do not depend on the partition.
+  /// Advances packs [first, last) through `epochs` updates from epoch `first_epoch` on, one pack at a time
+  /// (its state in L1 over the epochs). This is what each thread runs on its share.
+  /// One pack, not two side by side: two paid (72 vs 56 M vehicle-steps/s, the engine alone at N = 64) only
+  /// while every step ended in a 37-add non-finite probe and Horner-deep polynomials; since the probe moved
+  /// to block ends and the polynomials to Estrin's scheme, one pack is faster, measured in alternating rounds
+  /// in one process (seed, one thread, the bench workload): 1.03-1.05x at N = 64 to 4096, 1.13-1.22x at
+  /// N = 10^6 (with half the prefetches in flight at a pack change, presumably why); three or four packs
+  /// 0.90-1.08x of two.
   /// Flattened: GCC's inliner otherwise leaves the kernel's helpers as calls that pass every lane value
-  /// through the stack (2-3x slower). A range rather than one group per call, because the flattened body
+  /// through the stack (2-3x slower). A range rather than one pack per call, because the flattened body
   /// starts by materialising its constants (a few hundred cycles): paid once per range.
   STRAPBENCH_FLATTEN void advance_packs(std::size_t first, std::size_t last, const IncrementBlock& in,
                                         std::size_t first_epoch, std::size_t epochs) {
     const std::size_t pitch = in.sample_pitch();
     const std::size_t epoch_doubles = pitch * kSamples;
     constexpr std::size_t kLine = 64 / sizeof(double);
-    // The next group's first kAhead epochs of increments are asked for with its state: the out-of-order
+    // The next pack's first kAhead epochs of increments are asked for with its state: the out-of-order
     // window holds less than one step, so a load issued by the step itself would wait the whole memory
     // latency. From there on the hardware prefetcher follows each pack's sequential stream; a software
     // prefetch kAhead epochs ahead in every epoch measured 1-7% slower (N = 4096 to 10^6).
     constexpr std::size_t kAhead = 4;
-    const auto prefetch_epoch = [&](const double* at) {
-      for (std::size_t d = 0; d < epoch_doubles; d += kLine)
-        __builtin_prefetch(at + d, 0);
-    };
-    // The next group's state rows are 37 lines per pack on 37 different pages, too many streams for the
-    // hardware prefetchers at N = 10^6: asked for one group ahead, they arrive while this group computes.
+    // The next pack's state rows are 37 lines on 37 different pages, too many streams for the hardware
+    // prefetchers at N = 10^6: asked for one pack ahead, they arrive while this pack computes.
     const auto prefetch_pack = [&](std::size_t p) {
       const double* base = states_.data() + p * kPack;
       for (int j = 0; j <= fields_; ++j)
         __builtin_prefetch(base + std::size_t(j) * stride_, 1);
       const double* next = in.pack_samples(p, first_epoch * kSamples);
-      for (std::size_t e = 0; e < std::min(epochs, kAhead); ++e)
-        prefetch_epoch(next + e * epoch_doubles);
+      for (std::size_t d = 0; d < std::min(epochs, kAhead) * epoch_doubles; d += kLine)
+        __builtin_prefetch(next + d, 0);
     };
-    std::array<std::array<Increment<Batch>, kSamples>, kGroup> m;
-    std::array<NavState<Batch>, kGroup> s;
-    std::array<Batch, kGroup> bad;
-    std::array<const double*, kGroup> src;
-    for (std::size_t p = first; p < last; p += kGroup) {
-      const std::size_t used = std::min(kGroup, last - p);
-      for (std::size_t q = p + kGroup; q < std::min(last, p + 2 * kGroup); ++q)
-        prefetch_pack(q);
-      for (std::size_t g = 0; g < kGroup; ++g) {
-        const std::size_t pack = g < used ? p + g : p;
-        const double* base = states_.data() + pack * kPack;
-        load_pack(s[g], base, stride_);
-        bad[g] = Batch::load_aligned(base + std::size_t(fields_) * stride_);
-        src[g] = in.pack_samples(pack, first_epoch * kSamples);
-      }
+    std::array<Increment<Batch>, kSamples> m;
+    NavState<Batch> s;
+    for (std::size_t p = first; p < last; ++p) {
+      if (p + 1 < last)
+        prefetch_pack(p + 1);
+      double* base = states_.data() + p * kPack;
+      load_pack(s, base, stride_);
+      Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
+      const double* src = in.pack_samples(p, first_epoch * kSamples);
       for (std::size_t e = 0; e < epochs; ++e) {
-        for (std::size_t g = 0; g < kGroup; ++g) {
-          for (int k = 0; k < kSamples; ++k, src[g] += pitch)
-            load_pack(m[g][k], src[g], kPack);
-        }
-        for (std::size_t g = 0; g < kGroup; ++g) {
-          bad[g] += std::apply([](auto&... x) { return nonfinite_probe(x...); }, m[g]);
-          K::template step<Batch>(s[g], std::span<const Increment<Batch>, kSamples>(m[g]));
-        }
+        for (int k = 0; k < kSamples; ++k, src += pitch)
+          load_pack(m[k], src, kPack);
+        bad += std::apply([](auto&... x) { return nonfinite_probe(x...); }, m);
+        K::template step<Batch>(s, std::span<const Increment<Batch>, kSamples>(m));
       }
-      for (std::size_t g = 0; g < used; ++g) {
-        double* base = states_.data() + (p + g) * kPack;
-        store_pack(s[g], base, stride_);
-        bad[g] += nonfinite_probe(s[g]);
-        bad[g].store_aligned(base + std::size_t(fields_) * stride_);
-      }
+      store_pack(s, base, stride_);
+      bad += nonfinite_probe(s);
+      bad.store_aligned(base + std::size_t(fields_) * stride_);
     }
   }
 
@@ -241,13 +218,12 @@ class VehicleBatch {
       advance_packs(0, np, in, first_epoch, epochs);
       return;
     }
-    // Contiguous runs of whole groups, handed out as threads ask: every pack costs the same, but the cores
-    // of a shared machine do not run at the same speed (a neighbour, an interrupt, a thread woken later),
-    // and with equal static ranges the slowest core sets the time.
-    const std::size_t groups = (np + kGroup - 1) / kGroup;
+    // Contiguous runs of packs, handed out as threads ask: every pack costs the same, but the cores of a
+    // shared machine do not run at the same speed (a neighbour, an interrupt, a thread woken later), and
+    // with equal static ranges the slowest core sets the time.
     if (opt_.chunks_per_thread <= 0) {
       // Guided: each grab takes half the asking thread's share of what remains, so the first runs are long
-      // (a few atomics per call) and the last ones a group or two, and no thread waits long at the end.
+      // (a few atomics per call) and the last ones a pack or two, and no thread waits long at the end.
       // Measured, seed, vehicle-major, 2 threads, alternating rounds in one process: 1.04-1.07x the
       // 8-chunks-per-thread schedule at N = 4096 and 1.00-1.02x at N = 10^6.
       std::atomic<std::size_t> next{0};
@@ -255,23 +231,23 @@ class VehicleBatch {
       for (;;) {
         std::size_t lo = next.load(std::memory_order_relaxed), take = 0;
         do {
-          if (lo >= groups)
+          if (lo >= np)
             break;
-          take = std::max<std::size_t>(1, (groups - lo) / (2 * std::size_t(threads)));
+          take = std::max<std::size_t>(1, (np - lo) / (2 * std::size_t(threads)));
         } while (!next.compare_exchange_weak(lo, lo + take, std::memory_order_relaxed));
-        if (lo >= groups)
+        if (lo >= np)
           break;
-        advance_packs(lo * kGroup, std::min(np, (lo + take) * kGroup), in, first_epoch, epochs);
+        advance_packs(lo, lo + take, in, first_epoch, epochs);
       }
       return;
     }
     const std::size_t per_chunk =
-        std::max<std::size_t>(1, groups / (std::size_t(threads) * std::size_t(opt_.chunks_per_thread)));
-    const long chunks = long((groups + per_chunk - 1) / per_chunk);
+        std::max<std::size_t>(1, np / (std::size_t(threads) * std::size_t(opt_.chunks_per_thread)));
+    const long chunks = long((np + per_chunk - 1) / per_chunk);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (long c = 0; c < chunks; ++c) {
-      const std::size_t g0 = std::size_t(c) * per_chunk;
-      advance_packs(g0 * kGroup, std::min(np, (g0 + per_chunk) * kGroup), in, first_epoch, epochs);
+      const std::size_t p0 = std::size_t(c) * per_chunk;
+      advance_packs(p0, std::min(np, p0 + per_chunk), in, first_epoch, epochs);
     }
   }
 
