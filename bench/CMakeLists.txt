@@ -2,3 +2,7 @@
 add_executable(strapbench_bench bench_main.cpp limits.cpp targets.cpp)
 target_link_libraries(strapbench_bench PRIVATE strapbench::kernels strapbench_eigen_baseline benchmark::benchmark
                                                OpenMP::OpenMP_CXX strapbench_options)
+
+if(STRAPBENCH_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -102,26 +102,10 @@ std::vector<NavState<double>> initial_states(std::size_t n) {
 // --- Costs per vehicle-step ---
 template <class K>
 OpCounts count_ops() {
-  NavState<Counted> s;
-  const NavState<double> d = vehicle_initial(5);
-  {
-    NavState<double> src = d;
-    std::vector<double> vals;
-    src.for_each_field([&](double& v) { vals.push_back(v); });
-    std::size_t j = 0;
-    s.for_each_field([&](Counted& v) { v = Counted(vals[j++]); });
-  }
-  std::array<Increment<Counted>, K::kSamples> in;
-  for (int k = 0; k < K::kSamples; ++k) {
-    Increment<double> m = vehicle_increment(0, std::size_t(k));
-    std::vector<double> vals;
-    m.for_each_field([&](double& v) { vals.push_back(v); });
-    std::size_t j = 0;
-    in[k].for_each_field([&](Counted& v) { v = Counted(vals[j++]); });
-  }
-  g_ops = {};
-  K::template step<Counted>(s, std::span<const Increment<Counted>, K::kSamples>(in));
-  return g_ops;
+  std::array<Increment<double>, K::kSamples> in;
+  for (int k = 0; k < K::kSamples; ++k)
+    in[k] = vehicle_increment(0, std::size_t(k));
+  return count_step<K>(vehicle_initial(5), in).ops;
 }
 
 Limits g_limits;

@@ -7,12 +7,17 @@
 // data but compute nothing, so they are not flops (selects are counted apart).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "strapbench/lane/trig.hpp"
+#include "strapbench/nav/increment.hpp"
+#include "strapbench/nav/state.hpp"
 
 namespace strapbench::bench {
 
@@ -106,5 +111,41 @@ class Counted {
   friend bool lane_isfinite(Counted a) { return std::isfinite(a.v); }
   friend double lane_get(Counted a, std::size_t) { return a.v; }
 };
+
+inline double value_of(double x) {
+  return x;
+}
+inline double value_of(Counted x) {
+  return x.v;
+}
+
+/// The same fields in another lane type (NavState, Increment): Counted ↔ double.
+template <class To, class From, template <class> class S>
+S<To> convert_fields(S<From> src) {
+  std::vector<double> vals;
+  src.for_each_field([&](From& v) { vals.push_back(value_of(v)); });
+  S<To> dst;
+  std::size_t j = 0;
+  dst.for_each_field([&](To& v) { v = To(vals[j++]); });
+  return dst;
+}
+
+struct CountedStep {
+  OpCounts ops;            ///< the census of this one step
+  NavState<double> after;  ///< the state it produced (the same arithmetic as T = double, unfused)
+};
+
+/// One step of kernel K instantiated on Counted, from a state and K::kSamples increments.
+template <class K>
+CountedStep count_step(const NavState<double>& state,
+                       std::span<const Increment<double>, std::size_t(K::kSamples)> in) {
+  NavState<Counted> s = convert_fields<Counted>(state);
+  std::array<Increment<Counted>, K::kSamples> m;
+  for (int k = 0; k < K::kSamples; ++k)
+    m[k] = convert_fields<Counted>(in[k]);
+  g_ops = {};
+  K::template step<Counted>(s, std::span<const Increment<Counted>, K::kSamples>(m));
+  return {g_ops, convert_fields<double>(s)};
+}
 
 }  // namespace strapbench::bench

@@ -62,9 +62,11 @@ inline Quat<T> quat_from_dcm(const Mat3<T>& C) {
   const Quat<T> py = form(d2, s02, a01, a12);  // (y; w, x, z)
   const Quat<T> pz = form(d3, s10, a02, a12);  // (z; w, x, y)
   const Quat<T> qx{px.x, px.w, px.y, px.z}, qy{py.x, py.y, py.w, py.z}, qz{pz.x, pz.y, pz.z, pz.w};
-  const auto w_best = (d0 >= d1) && (d0 >= d2) && (d0 >= d3);
-  const auto x_best = (d1 >= d2) && (d1 >= d3);
-  const auto y_best = d2 >= d3;
+  // & rather than &&: every comparison made on every input (a bool && would skip some, data-dependent).
+  using Mask = decltype(d0 >= d1);
+  const Mask w_best = Mask((d0 >= d1) & (d0 >= d2) & (d0 >= d3));
+  const Mask x_best = Mask((d1 >= d2) & (d1 >= d3));
+  const Mask y_best = d2 >= d3;
   return select(w_best, qw, select(x_best, qx, select(y_best, qy, qz)));
 }
 

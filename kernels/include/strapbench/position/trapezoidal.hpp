@@ -3,7 +3,7 @@
 //   h_k = h − ½(v_D + v_D,k) Δt
 //   φ_k = φ + ½[v_N/(R_M(φ) + h) + v_N,k/(R_M(φ*) + h_k)] Δt,  φ* = φ + v_N Δt/(R_M(φ) + h)
 //   λ_k = λ + ½[v_E/((R_N(φ) + h) cos φ) + v_E,k/((R_N(φ_k) + h_k) cos φ_k)] Δt.
-// Second order in Δt; one sincos and two square roots more than rectangular. At a pole 1/cos φ is infinite.
+// Second order in Δt; two sines and two square roots more than rectangular. At a pole 1/cos φ is infinite.
 #pragma once
 
 #include "strapbench/lane/trig.hpp"
@@ -15,12 +15,13 @@ struct Trapezoidal {
   template <class T>
   static Geodetic<T> update(NavState<T>& s, const Vec3<T>& v_new, const T& dt, const LocalEarth<T>& e_prev,
                             const LocalEarth<T>& /*e_mid*/) {
-    using std::sin;
     const Vec3<T>& v = s.v_n;
     const T h = s.h - T(0.5) * (v.z + v_new.z) * dt;
     const T rate_lat0 = v.x / (e_prev.radii.R_M + s.h);
     const T lat_pred = s.lat + rate_lat0 * dt;
-    const T R_M1 = wgs84::radii_from_sin(T(sin(lat_pred))).R_M;
+    // The kernels' own sin_cos, not libm's sin: scalar and batch lanes then compute the same bits (its cos
+    // is dead code and compiled away).
+    const T R_M1 = wgs84::radii_from_sin(sin_cos(lat_pred).first).R_M;
     const T lat = s.lat + T(0.5) * (rate_lat0 + v_new.x / (R_M1 + h)) * dt;
     const auto [sl, cl] = sin_cos(lat);
     const T R_N1 = wgs84::radii_from_sin(sl).R_N;
