@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what strapbench needs to build and test, from Debian's packages; does nothing when all is there.
 set -euo pipefail
-packages=(cmake ninja-build g++ libeigen3-dev libxsimd-dev libgtest-dev libgmock-dev libbenchmark-dev)
+# libbenchmark-tools and python3-scipy: Google Benchmark's compare.py, which a test runs on the bench's JSON.
+packages=(cmake ninja-build g++ libeigen3-dev libxsimd-dev libgtest-dev libgmock-dev libbenchmark-dev
+          libbenchmark-tools python3-scipy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
