@@ -76,6 +76,7 @@ int propagate(const std::vector<io::NavRecord>& inits, const std::vector<std::ve
                  epochs * S, epochs, S);
 
   std::vector<NavState<double>> states;
+  states.reserve(n);
   for (const auto& r : inits)
     states.push_back(io::to_state(r));
   batch::VehicleBatch<K> b(states, {.threads = threads});

@@ -118,10 +118,19 @@ ParamValues resolve_params(const std::vector<ParamSpec>& specs, std::string_view
         spec = &s;
     if (!spec) {
       std::string names;
-      for (const auto& s : specs)
-        names += (names.empty() ? "" : ", ") + s.name;
-      throw io::InputError("--param: motion '" + motion + "' has no parameter '" + name +
-                           "' (it has: " + names + ")");
+      for (const auto& s : specs) {
+        if (!names.empty())
+          names += ", ";
+        names += s.name;
+      }
+      std::string msg = "--param: motion '";
+      msg += motion;
+      msg += "' has no parameter '";
+      msg += name;
+      msg += "' (it has: ";
+      msg += names;
+      msg += ")";
+      throw io::InputError(msg);
     }
     for (const auto& n : seen)
       if (n == name)

@@ -13,6 +13,8 @@
 // algorithm. lon is kept in (−π, π].
 #pragma once
 
+#include <utility>
+
 #include "strapbench/convert/ne_quaternion.hpp"
 #include "strapbench/position/midpoint.hpp"
 
@@ -24,7 +26,9 @@ struct NeQuaternion {
                             const LocalEarth<T>& e_mid) {
     const T h = s.h - T(0.5) * (s.v_n.z + v_new.z) * dt;
     const T h_bar = T(0.5) * (h + s.h);
-    const auto [ca0, sa0] = wander_angle_from_quat_ne(s.q_ne);
+    // Plain variables, not a structured binding: the lambda captures them (clang < 16 cannot).
+    const std::pair<T, T> wa0 = wander_angle_from_quat_ne(s.q_ne);
+    const T ca0 = wa0.first, sa0 = wa0.second;
     // ρ_w of a w-frame velocity (vx, vy) with the transport-rate matrix K in NED and radii R_N, R_M.
     auto rho = [&](const T& vx, const T& vy, const T& R_N, const T& R_M, const T& hh) {
       const T vn = ca0 * vx - sa0 * vy, ve = sa0 * vx + ca0 * vy;  // R_z(α) v_w
