@@ -44,6 +44,14 @@ using benchmark::Counter;
 /// Epochs per benchmark iteration: vehicle-major runs hold their state in registers over this many updates.
 constexpr std::size_t kEpochs = 16;
 constexpr double kDeg = M_PI / 180.0;
+constexpr double kDt = 0.01;  ///< the workload's sample interval [s]
+/// Every iteration flies the vehicles through the same increments once more, so a long benchmark would take
+/// them where the workload no longer stands for anything (heights of tens of km, then over the pole:
+/// quat4 at N = 64 went non-finite after ~7000 s). After this much flight they restart, untimed.
+constexpr double kMaxFlight_s = 300.0;
+std::size_t restart_every(int samples) {
+  return std::max<std::size_t>(1, std::size_t(kMaxFlight_s / (double(kEpochs) * samples * kDt)));
+}
 
 // --- Workload: every vehicle its own start and motion (rates 0 to a few rad/s, as in kernels/tests). ---
 NavState<double> vehicle_initial(std::size_t i) {
@@ -53,7 +61,7 @@ NavState<double> vehicle_initial(std::size_t i) {
                                    (-75.0 + 150.0 * u) * kDeg, (i % 13) * 0.4, 50.0 + 900.0 * u);
 }
 Increment<double> vehicle_increment(std::size_t i, std::size_t k) {
-  const double dt = 0.01, t = double(k) * dt, w = 0.1 + double(i % 7) * 0.5;
+  const double dt = kDt, t = double(k) * dt, w = 0.1 + double(i % 7) * 0.5;
   if (i % 2 == 0)
     return {Vec3<double>{2.0 * std::cos(w * t), 1.5 * std::sin(w * t), 0.8} * dt,
             Vec3<double>{1.0 * std::sin(t), 0.5, -9.6} * dt, dt};
@@ -91,6 +99,12 @@ const std::vector<Increment<double>>& aos_for(std::size_t n, int samples) {
     cached_n = n, cached_s = samples;
   }
   return cache;
+}
+bool all_finite(const std::vector<NavState<double>>& states) {
+  bool ok = true;
+  for (NavState<double> s : states)
+    s.for_each_field([&](double& v) { ok = ok && std::isfinite(v); });
+  return ok;
 }
 std::vector<NavState<double>> initial_states(std::size_t n) {
   std::vector<NavState<double>> s(n);
@@ -147,24 +161,46 @@ STRAPBENCH_FLATTEN void scalar_vehicle(NavState<double>& s, const Increment<doub
 template <class K>
 void bm_scalar(benchmark::State& st, std::size_t n, OpCounts ops) {
   constexpr int S = K::kSamples;
-  std::vector<NavState<double>> s = initial_states(n);
+  const std::vector<NavState<double>> init = initial_states(n);
+  std::vector<NavState<double>> s = init;
   const std::vector<Increment<double>>& in = aos_for(n, S);
-  const std::size_t per = kEpochs * S;
+  const std::size_t per = kEpochs * S, restart = restart_every(S);
+  bool finite = true;
+  std::size_t since = 0;
   for (auto _ : st) {
+    if (++since == restart) {
+      st.PauseTiming();
+      finite = finite && all_finite(s);
+      s = init, since = 0;
+      st.ResumeTiming();
+    }
     for (std::size_t v = 0; v < n; ++v)
       scalar_vehicle<K>(s[v], in.data() + v * per);
     benchmark::DoNotOptimize(s.data());
     benchmark::ClobberMemory();
   }
+  if (!finite || !all_finite(s))
+    st.SkipWithError("non-finite vehicles in the benchmark workload");
   set_counters(st, double(n * kEpochs), ops, bytes_per_vstep(Order::vehicle_major, S), 1);
 }
 
 template <class K>
 void bm_batch(benchmark::State& st, std::size_t n, Order order, int threads, OpCounts ops,
               int chunks_per_thread = batch::BatchOptions{}.chunks_per_thread) {
-  VehicleBatch<K> b(initial_states(n), {.threads = threads, .chunks_per_thread = chunks_per_thread});
+  const std::vector<NavState<double>> init = initial_states(n);
+  VehicleBatch<K> b(init, {.threads = threads, .chunks_per_thread = chunks_per_thread});
   const IncrementBlock& in = block_for(n, K::kSamples);
+  const std::size_t restart = restart_every(K::kSamples);
+  std::size_t since = 0, went_nonfinite = 0;
   for (auto _ : st) {
+    if (++since == restart) {
+      st.PauseTiming();
+      went_nonfinite += b.nonfinite_count();  // set_state clears the record
+      for (std::size_t i = 0; i < n; ++i)
+        b.set_state(i, init[i]);
+      since = 0;
+      st.ResumeTiming();
+    }
     if (order == Order::vehicle_major) {
       b.run(in, Order::vehicle_major);
     } else {
@@ -173,20 +209,28 @@ void bm_batch(benchmark::State& st, std::size_t n, Order order, int threads, OpC
     }
     benchmark::ClobberMemory();
   }
-  if (b.nonfinite_count() != 0)
+  if (went_nonfinite + b.nonfinite_count() != 0)
     st.SkipWithError("non-finite vehicles in the benchmark workload");
   set_counters(st, double(n * kEpochs), ops, bytes_per_vstep(order, K::kSamples), b.thread_count());
 }
 
 void bm_eigen_seed(benchmark::State& st, std::size_t n, OpCounts ops) {
-  std::vector<baseline::EigenSeedState> s(n);
+  std::vector<baseline::EigenSeedState> init(n);
   for (std::size_t i = 0; i < n; ++i) {
     const NavState<double> d = vehicle_initial(i);
-    s[i] = baseline::eigen_seed_initial(Eigen::Quaterniond(d.q_bn.w, d.q_bn.x, d.q_bn.y, d.q_bn.z),
-                                        Eigen::Vector3d(d.v_n.x, d.v_n.y, d.v_n.z), d.lat, d.lon, d.h);
+    init[i] = baseline::eigen_seed_initial(Eigen::Quaterniond(d.q_bn.w, d.q_bn.x, d.q_bn.y, d.q_bn.z),
+                                           Eigen::Vector3d(d.v_n.x, d.v_n.y, d.v_n.z), d.lat, d.lon, d.h);
   }
+  std::vector<baseline::EigenSeedState> s = init;
   const std::vector<Increment<double>>& in = aos_for(n, 1);
+  const std::size_t restart = restart_every(1);
+  std::size_t since = 0;
   for (auto _ : st) {
+    if (++since == restart) {
+      st.PauseTiming();
+      s = init, since = 0;
+      st.ResumeTiming();
+    }
     for (std::size_t v = 0; v < n; ++v)
       for (std::size_t e = 0; e < kEpochs; ++e) {
         const Increment<double>& m = in[v * kEpochs + e];
