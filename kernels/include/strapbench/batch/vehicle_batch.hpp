@@ -157,9 +157,13 @@ class VehicleBatch {
     constexpr std::size_t kLine = 64 / sizeof(double);
     // The next pack's first kAhead epochs of increments are asked for with its state: the out-of-order
     // window holds less than one step, so a load issued by the step itself would wait the whole memory
-    // latency. From there on the hardware prefetcher follows each pack's sequential stream; a software
-    // prefetch kAhead epochs ahead in every epoch measured 1-7% slower (N = 4096 to 10^6).
-    constexpr std::size_t kAhead = 4;
+    // latency. Within a pack, each epoch asks for the one kInPack epochs on: the hardware prefetchers stop
+    // at 4 KiB page boundaries, and a multi-sample kernel's pack crosses one every few steps (quat4: 28
+    // lines per step). Measured against no in-pack prefetch, alternating rounds in one process,
+    // vehicle-major, one thread, N = 512 to 262144: quat4 1.06-1.08x with transparent huge pages disabled
+    // (prctl), 1.00-1.06x with them; the seed 0.98-1.01x either way. One epoch ahead, three, four or eight
+    // gained less.
+    constexpr std::size_t kAhead = 4, kInPack = 2;
     // The next pack's state rows are 37 lines on 37 different pages, too many streams for the hardware
     // prefetchers at N = 10^6: asked for one pack ahead, they arrive while this pack computes.
     const auto prefetch_pack = [&](std::size_t p) {
@@ -180,6 +184,9 @@ class VehicleBatch {
       Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
       const double* src = in.pack_samples(p, first_epoch * kSamples);
       for (std::size_t e = 0; e < epochs; ++e) {
+        if (e + kInPack < epochs)
+          for (std::size_t d = 0; d < epoch_doubles; d += kLine)
+            __builtin_prefetch(src + kInPack * epoch_doubles + d, 0);
         for (int k = 0; k < kSamples; ++k, src += pitch)
           load_pack(m[k], src, kPack);
         bad += std::apply([](auto&... x) { return nonfinite_probe(x...); }, m);
