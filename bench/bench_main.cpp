@@ -69,20 +69,25 @@ Increment<double> vehicle_increment(std::size_t i, std::size_t k) {
           Vec3<double>{2.0 * std::cos(w * t), 0.3 * std::sin(w * t), -9.81} * dt, dt};
 }
 
-// The last block built, kept for the next benchmark of the same shape (building 10^6 × 16 samples takes
-// about a second; the sweep meets each shape several times in a row).
+// The last two blocks built, kept for the next benchmarks of the same shapes: building 10^6 × 16 samples
+// takes about a second, the sweep meets each shape several times in a row, and --targets interleaves
+// N = 4096 with N = 10^6 at random (seven rebuilds of the large block, ~7 s, before this cache).
 const IncrementBlock& block_for(std::size_t n, int samples) {
-  static std::unique_ptr<IncrementBlock> cache;
-  if (!cache || cache->vehicles() != n || cache->samples_per_epoch() != samples) {
-    cache.reset();
-    cache = std::make_unique<IncrementBlock>(n, kEpochs, samples);
-    IncrementBlock& in = *cache;
+  static std::array<std::unique_ptr<IncrementBlock>, 2> cache;  // [0] the most recently used
+  for (auto& c : cache)
+    if (c && c->vehicles() == n && c->samples_per_epoch() == samples) {
+      std::swap(c, cache[0]);
+      return *cache[0];
+    }
+  cache[1].reset();
+  cache[1] = std::make_unique<IncrementBlock>(n, kEpochs, samples);
+  IncrementBlock& in = *cache[1];
 #pragma omp parallel for schedule(static, 64)
-    for (std::size_t v = 0; v < n; ++v)
-      for (std::size_t k = 0; k < in.samples(); ++k)
-        in.set(v, k, vehicle_increment(v, k));
-  }
-  return *cache;
+  for (std::size_t v = 0; v < n; ++v)
+    for (std::size_t k = 0; k < in.samples(); ++k)
+      in.set(v, k, vehicle_increment(v, k));
+  std::swap(cache[0], cache[1]);
+  return *cache[0];
 }
 // The same samples, array of structures per vehicle, for the scalar and Eigen loops.
 const std::vector<Increment<double>>& aos_for(std::size_t n, int samples) {
