@@ -79,7 +79,13 @@ const IncrementBlock& block_for(std::size_t n, int samples) {
       std::swap(c, cache[0]);
       return *cache[0];
     }
+  // Two blocks of the full sweep's largest shapes (10^6 vehicles × 80 samples: 4.5 GB) are not kept together.
+  const auto bytes = [](std::size_t vehicles, std::size_t samples_total) {
+    return double(vehicles) * double(samples_total) * 8.0 * batch::field_count<Increment<double>>();
+  };
   cache[1].reset();
+  if (cache[0] && bytes(cache[0]->vehicles(), cache[0]->samples()) + bytes(n, kEpochs * samples) > 2e9)
+    cache[0].reset();
   cache[1] = std::make_unique<IncrementBlock>(n, kEpochs, samples);
   IncrementBlock& in = *cache[1];
 #pragma omp parallel for schedule(static, 64)
