@@ -49,9 +49,24 @@ constexpr double kDt = 0.01;  ///< the workload's sample interval [s]
 /// them where the workload no longer stands for anything (heights of tens of km, then over the pole:
 /// quat4 at N = 64 went non-finite after ~7000 s). After this much flight they restart, untimed.
 constexpr double kMaxFlight_s = 300.0;
-std::size_t restart_every(int samples) {
-  return std::max<std::size_t>(1, std::size_t(kMaxFlight_s / (double(kEpochs) * samples * kDt)));
-}
+/// Counts a benchmark's iterations and, after kMaxFlight_s of flight, runs its restart with the timer paused.
+class Restarts {
+ public:
+  explicit Restarts(int samples)
+      : every_(std::max<std::size_t>(1, std::size_t(kMaxFlight_s / (double(kEpochs) * samples * kDt)))) {}
+  template <class F>
+  void tick(benchmark::State& st, F&& restart) {
+    if (++since_ < every_)
+      return;
+    st.PauseTiming();
+    restart();
+    since_ = 0;
+    st.ResumeTiming();
+  }
+
+ private:
+  std::size_t every_, since_ = 0;
+};
 
 // --- Workload: every vehicle its own start and motion (rates 0 to a few rad/s, as in kernels/tests). ---
 NavState<double> vehicle_initial(std::size_t i) {
@@ -112,10 +127,8 @@ const std::vector<Increment<double>>& aos_for(std::size_t n, int samples) {
   return cache;
 }
 bool all_finite(const std::vector<NavState<double>>& states) {
-  bool ok = true;
-  for (NavState<double> s : states)
-    s.for_each_field([&](double& v) { ok = ok && std::isfinite(v); });
-  return ok;
+  return std::all_of(states.begin(), states.end(),
+                     [](const NavState<double>& s) { return batch::nonfinite_word(s) == 0.0; });
 }
 std::vector<NavState<double>> initial_states(std::size_t n) {
   std::vector<NavState<double>> s(n);
@@ -175,16 +188,14 @@ void bm_scalar(benchmark::State& st, std::size_t n, OpCounts ops) {
   const std::vector<NavState<double>> init = initial_states(n);
   std::vector<NavState<double>> s = init;
   const std::vector<Increment<double>>& in = aos_for(n, S);
-  const std::size_t per = kEpochs * S, restart = restart_every(S);
+  const std::size_t per = kEpochs * S;
+  Restarts restarts(S);
   bool finite = true;
-  std::size_t since = 0;
   for (auto _ : st) {
-    if (++since == restart) {
-      st.PauseTiming();
+    restarts.tick(st, [&] {
       finite = finite && all_finite(s);
-      s = init, since = 0;
-      st.ResumeTiming();
-    }
+      s = init;
+    });
     for (std::size_t v = 0; v < n; ++v)
       scalar_vehicle<K>(s[v], in.data() + v * per);
     benchmark::DoNotOptimize(s.data());
@@ -201,17 +212,14 @@ void bm_batch(benchmark::State& st, std::size_t n, Order order, int threads, OpC
   const std::vector<NavState<double>> init = initial_states(n);
   VehicleBatch<K> b(init, {.threads = threads, .chunks_per_thread = chunks_per_thread});
   const IncrementBlock& in = block_for(n, K::kSamples);
-  const std::size_t restart = restart_every(K::kSamples);
-  std::size_t since = 0, went_nonfinite = 0;
+  Restarts restarts(K::kSamples);
+  std::size_t went_nonfinite = 0;
   for (auto _ : st) {
-    if (++since == restart) {
-      st.PauseTiming();
+    restarts.tick(st, [&] {
       went_nonfinite += b.nonfinite_count();  // set_state clears the record
       for (std::size_t i = 0; i < n; ++i)
         b.set_state(i, init[i]);
-      since = 0;
-      st.ResumeTiming();
-    }
+    });
     if (order == Order::vehicle_major) {
       b.run(in, Order::vehicle_major);
     } else {
@@ -234,14 +242,9 @@ void bm_eigen_seed(benchmark::State& st, std::size_t n, OpCounts ops) {
   }
   std::vector<baseline::EigenSeedState> s = init;
   const std::vector<Increment<double>>& in = aos_for(n, 1);
-  const std::size_t restart = restart_every(1);
-  std::size_t since = 0;
+  Restarts restarts(1);
   for (auto _ : st) {
-    if (++since == restart) {
-      st.PauseTiming();
-      s = init, since = 0;
-      st.ResumeTiming();
-    }
+    restarts.tick(st, [&] { s = init; });
     for (std::size_t v = 0; v < n; ++v)
       for (std::size_t e = 0; e < kEpochs; ++e) {
         const Increment<double>& m = in[v * kEpochs + e];
