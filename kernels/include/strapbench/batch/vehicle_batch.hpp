@@ -164,15 +164,17 @@ class VehicleBatch {
     // (prctl), 1.00-1.06x with them; the seed 0.98-1.01x either way. One epoch ahead, three, four or eight
     // gained less.
     constexpr std::size_t kAhead = 4, kInPack = 2;
+    const auto prefetch_increments = [&](const double* at, std::size_t n_epochs) {
+      for (std::size_t d = 0; d < n_epochs * epoch_doubles; d += kLine)
+        __builtin_prefetch(at + d, 0);
+    };
     // The next pack's state rows are 37 lines on 37 different pages, too many streams for the hardware
     // prefetchers at N = 10^6: asked for one pack ahead, they arrive while this pack computes.
     const auto prefetch_pack = [&](std::size_t p) {
       const double* base = states_.data() + p * kPack;
       for (int j = 0; j <= fields_; ++j)
         __builtin_prefetch(base + std::size_t(j) * stride_, 1);
-      const double* next = in.pack_samples(p, first_epoch * kSamples);
-      for (std::size_t d = 0; d < std::min(epochs, kAhead) * epoch_doubles; d += kLine)
-        __builtin_prefetch(next + d, 0);
+      prefetch_increments(in.pack_samples(p, first_epoch * kSamples), std::min(epochs, kAhead));
     };
     std::array<Increment<Batch>, kSamples> m;
     NavState<Batch> s;
@@ -185,8 +187,7 @@ class VehicleBatch {
       const double* src = in.pack_samples(p, first_epoch * kSamples);
       for (std::size_t e = 0; e < epochs; ++e) {
         if (e + kInPack < epochs)
-          for (std::size_t d = 0; d < epoch_doubles; d += kLine)
-            __builtin_prefetch(src + kInPack * epoch_doubles + d, 0);
+          prefetch_increments(src + kInPack * epoch_doubles, 1);
         for (int k = 0; k < kSamples; ++k, src += pitch)
           load_pack(m[k], src, kPack);
         bad += std::apply([](auto&... x) { return nonfinite_probe(x...); }, m);
