@@ -1,9 +1,13 @@
 # Compile options for strapbench's own targets (never exported: a consumer of strapbench::kernels chooses
-# its own -march, and xsimd follows it).
+# its own -march, and xsimd follows it). The floating-point rule (-ffp-contract=off) is not here but on
+# strapbench::kernels itself (kernels/CMakeLists.txt), so that it reaches every consumer too.
 add_library(strapbench_options INTERFACE)
 # GCC 12 reports its own AVX-512 intrinsics (_mm512_undefined_pd) as uninitialized once inlined: silenced.
 target_compile_options(strapbench_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-psabi -Wno-uninitialized
                                                     -Wno-maybe-uninitialized)
+# The floating-point rule for every own target, whether or not it links strapbench::kernels (which carries
+# it to consumers).
+target_compile_options(strapbench_options INTERFACE -ffp-contract=off)
 if(STRAPBENCH_ARCH)
   target_compile_options(strapbench_options INTERFACE -march=${STRAPBENCH_ARCH})
 endif()

@@ -6,6 +6,12 @@ target_include_directories(strapbench_kernels INTERFACE $<BUILD_INTERFACE:${CMAK
                                                         $<INSTALL_INTERFACE:include>)
 target_link_libraries(strapbench_kernels INTERFACE xsimd)
 target_compile_features(strapbench_kernels INTERFACE cxx_std_20)
+# The floating-point rule: no implicit contraction. GNU mode (-std=gnu++20, CMake's default) means
+# -ffp-contract=fast, and GCC then fuses a*b + c wherever inlining happens to leave the two next to each
+# other, which differs between translation units, -march tunings and compilers. With contraction off every
+# operation rounds as written, the kernels fuse explicitly (mul_add), and one input gives one output in every
+# build. In the interface, so that a program compiling the installed headers gets the same bits as ours.
+target_compile_options(strapbench_kernels INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
 
 # The plain Eigen implementation of the seed's equations: the tests' cross-check and bench/'s baseline.
 # Not part of the installed package.

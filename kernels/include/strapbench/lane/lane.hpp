@@ -59,24 +59,48 @@ inline double select(bool cond, double a, double b) {
 }
 using xsimd::select;
 
-// --- mul_add: a·b + c rounded once, in every lane type. Not xsimd::fma: xsimd 8's AVX-512 batches inherit
-// its generic x·y + z, which is fused only if the compiler contracts it (GCC's default in GNU mode, not
-// under -std=c++20 or -ffp-contract=off). Code whose accuracy rests on the single rounding (sin_cos's
-// argument reduction) or whose lanes must equal the scalar result bit for bit calls this. ---
+/// a·b + c rounded once, in every lane type and on every architecture.
+///
+/// The floating-point rule (kernels/README.md): strapbench builds with -ffp-contract=off, so a fused
+/// operation happens only where a kernel asks for it here, and every build (native AVX-512, AVX2, SSE-only;
+/// GCC or Clang; scalar or batch) rounds the same way. Not xsimd::fma alone: xsimd 8's AVX-512 batches inherit
+/// its generic x·y + z, and its SSE batches have no fused form at all; without hardware FMA each lane takes
+/// the software std::fma, slow but exact, so that lanes still equal the scalar step bit for bit.
 inline double mul_add(double a, double b, double c) {
   return std::fma(a, b, c);
 }
 template <class A>
+inline constexpr bool kHasHardwareFma =
+    std::is_base_of_v<xsimd::fma3<xsimd::sse4_2>, A> || std::is_base_of_v<xsimd::fma3<xsimd::avx>, A> ||
+    std::is_base_of_v<xsimd::fma3<xsimd::avx2>, A>;
+template <class A>
 inline xsimd::batch<double, A> mul_add(const xsimd::batch<double, A>& a, const xsimd::batch<double, A>& b,
                                        const xsimd::batch<double, A>& c) {
 #if XSIMD_WITH_AVX512F
-  if constexpr (std::is_base_of_v<xsimd::avx512f, A>)
+  if constexpr (std::is_base_of_v<xsimd::avx512f, A>) {
     return _mm512_fmadd_pd(a, b, c);
-  else
+  } else
 #endif
-    // Fused on FMA3 architectures (xsimd's own kernel). Without hardware FMA this is x·y + z, and lanes
-    // may then differ in the last bit from the scalar std::fma (done in software).
-    return xsimd::fma(a, b, c);
+  if constexpr (kHasHardwareFma<A>) {
+    return xsimd::fma(a, b, c);  // xsimd's FMA3 kernel: one vfmadd
+  } else {
+    constexpr std::size_t n = xsimd::batch<double, A>::size;
+    alignas(64) double va[n], vb[n], vc[n];
+    a.store_aligned(va);
+    b.store_aligned(vb);
+    c.store_aligned(vc);
+    for (std::size_t i = 0; i < n; ++i)
+      va[i] = std::fma(va[i], vb[i], vc[i]);
+    return xsimd::batch<double, A>::load_aligned(va);
+  }
+}
+/// Any other arithmetic type (the reference generator's long double and its Taylor jets): a·b + c as written,
+/// in the type's own precision. x87 long double has no fused operation, and the generator's extra
+/// rounding, ~1e-19 relative, lies far below the double results it produces.
+template <class T>
+  requires(!std::is_same_v<T, double>)
+inline T mul_add(const T& a, const T& b, const T& c) {
+  return a * b + c;
 }
 
 // --- bit_set: is bit `bit` of a double's representation set (its last mantissa bits hold an integer n

@@ -22,16 +22,16 @@ struct Mat3 {
 
 template <class T>
 inline Vec3<T> operator*(const Mat3<T>& A, const Vec3<T>& v) {
-  return {A.m[0][0] * v.x + A.m[0][1] * v.y + A.m[0][2] * v.z,
-          A.m[1][0] * v.x + A.m[1][1] * v.y + A.m[1][2] * v.z,
-          A.m[2][0] * v.x + A.m[2][1] * v.y + A.m[2][2] * v.z};
+  return {mul_add(A.m[0][0], v.x, mul_add(A.m[0][1], v.y, A.m[0][2] * v.z)),
+          mul_add(A.m[1][0], v.x, mul_add(A.m[1][1], v.y, A.m[1][2] * v.z)),
+          mul_add(A.m[2][0], v.x, mul_add(A.m[2][1], v.y, A.m[2][2] * v.z))};
 }
 template <class T>
 inline Mat3<T> operator*(const Mat3<T>& A, const Mat3<T>& B) {
   Mat3<T> C;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
-      C.m[r][c] = A.m[r][0] * B.m[0][c] + A.m[r][1] * B.m[1][c] + A.m[r][2] * B.m[2][c];
+      C.m[r][c] = mul_add(A.m[r][0], B.m[0][c], mul_add(A.m[r][1], B.m[1][c], A.m[r][2] * B.m[2][c]));
   return C;
 }
 template <class T>

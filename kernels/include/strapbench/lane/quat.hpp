@@ -19,8 +19,11 @@ struct Quat {
 
 template <class T>
 inline Quat<T> operator*(const Quat<T>& a, const Quat<T>& b) {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+  // Each component one product and three fused multiply-adds (the build does not contract).
+  return {mul_add(a.w, b.w, -mul_add(a.x, b.x, mul_add(a.y, b.y, a.z * b.z))),
+          mul_add(a.w, b.x, mul_add(a.x, b.w, mul_add(a.y, b.z, -(a.z * b.y)))),
+          mul_add(a.w, b.y, mul_add(a.y, b.w, mul_add(a.z, b.x, -(a.x * b.z)))),
+          mul_add(a.w, b.z, mul_add(a.z, b.w, mul_add(a.x, b.y, -(a.y * b.x))))};
 }
 template <class T>
 inline Quat<T> conj(const Quat<T>& q) {
@@ -28,7 +31,7 @@ inline Quat<T> conj(const Quat<T>& q) {
 }
 template <class T>
 inline T norm2(const Quat<T>& q) {
-  return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  return mul_add(q.w, q.w, mul_add(q.x, q.x, mul_add(q.y, q.y, q.z * q.z)));
 }
 /// Rescale to unit norm. One division per lane; a zero quaternion (only from corrupt input) becomes NaN in
 /// its own lane and nowhere else.
@@ -72,7 +75,8 @@ template <class T>
 inline Vec3<T> rotate(const Quat<T>& q, const Vec3<T>& v) {
   const Vec3<T> u = q.vec();
   const Vec3<T> t = T(2.0) * cross(u, v);
-  return v + q.w * t + cross(u, t);
+  const Vec3<T> ut = cross(u, t);
+  return {mul_add(q.w, t.x, v.x) + ut.x, mul_add(q.w, t.y, v.y) + ut.y, mul_add(q.w, t.z, v.z) + ut.z};
 }
 template <class M, class T>
 inline Quat<T> select(const M& m, const Quat<T>& a, const Quat<T>& b) {

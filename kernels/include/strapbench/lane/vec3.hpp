@@ -52,13 +52,15 @@ template <class T>
 inline Vec3<T> operator*(const Vec3<T>& a, const std::type_identity_t<T>& s) {
   return s * a;
 }
+// Sums of products fuse explicitly (mul_add): the build does not contract (kernels/README.md, the
+// floating-point rule), and these are the kernels' most frequent operations.
 template <class T>
 inline T dot(const Vec3<T>& a, const Vec3<T>& b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
+  return mul_add(a.x, b.x, mul_add(a.y, b.y, a.z * b.z));
 }
 template <class T>
 inline Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+  return {mul_add(a.y, b.z, -(a.z * b.y)), mul_add(a.z, b.x, -(a.x * b.z)), mul_add(a.x, b.y, -(a.y * b.x))};
 }
 template <class T>
 inline T norm2(const Vec3<T>& a) {
