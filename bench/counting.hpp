@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "strapbench/lane/atan2.hpp"
 #include "strapbench/lane/trig.hpp"
 #include "strapbench/nav/increment.hpp"
 #include "strapbench/nav/state.hpp"
@@ -86,6 +87,11 @@ class Counted {
     return sin_cos_reduced(a);
   }
   friend Counted atan2(Counted y, Counted x) { return ++g_ops.atan2, Counted(std::atan2(y.v, x.v)); }
+  // The kernels' own atan2 (lane/atan2.hpp), counted like sin_cos: its arithmetic in the flops.
+  friend Counted lane_atan2(Counted y, Counted x) {
+    ++g_ops.atan2;
+    return atan2_lanes(y, x);
+  }
   friend Counted tan(Counted a) { return ++g_ops.other_math, Counted(std::tan(a.v)); }
   friend Counted atan(Counted a) { return ++g_ops.other_math, Counted(std::atan(a.v)); }
   friend Counted asin(Counted a) { return ++g_ops.other_math, Counted(std::asin(a.v)); }

@@ -7,7 +7,8 @@ target_compile_options(strapbench_options INTERFACE -Wall -Wextra -Wpedantic -Ws
                                                     -Wno-maybe-uninitialized)
 # The floating-point rule for every own target, whether or not it links strapbench::kernels (which carries
 # it to consumers).
-target_compile_options(strapbench_options INTERFACE -ffp-contract=off)
+target_compile_options(strapbench_options INTERFACE -ffp-contract=off
+                                                    $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>)
 if(STRAPBENCH_ARCH)
   target_compile_options(strapbench_options INTERFACE -march=${STRAPBENCH_ARCH})
 endif()

@@ -12,6 +12,12 @@ target_compile_features(strapbench_kernels INTERFACE cxx_std_20)
 # operation rounds as written, the kernels fuse explicitly (mul_add), and one input gives one output in every
 # build. In the interface, so that a program compiling the installed headers gets the same bits as ours.
 target_compile_options(strapbench_kernels INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
+# And no SLP vectorization with GCC: GCC 12's SLP pass fuses the pairs x + a·b, x − a·b of neighbouring
+# lanes into vfmaddsub/vfmsubadd although contraction is off (seen in the DCM kernels' scalar step: the
+# batch lanes then differ from it in the last bit, and an SSE build, which has no such instruction, from
+# both). Clang keeps the rule in its vectorizers. The batch path is explicit SIMD and loses nothing; the
+# scalar step loses what SLP gave it (bench/README.md).
+target_compile_options(strapbench_kernels INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU>:-fno-tree-slp-vectorize>)
 
 # The plain Eigen implementation of the seed's equations: the tests' cross-check and bench/'s baseline.
 # Not part of the installed package.

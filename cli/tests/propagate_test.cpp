@@ -70,20 +70,19 @@ class Propagate : public Cli {
   }
 };
 
-// The batch engine's lanes equal its scalar instantiation bit for bit within one translation unit; across
-// two (this test against the executable) GCC may contract a different multiply-add, hence a tolerance at
-// the rounding level of 200 steps, far below any sample misalignment (≈ v dt ≈ 0.1 m).
+// The floating-point rule (kernels/README.md) gives this test's scalar library and the executable's batch
+// engine the same bits, and 17 significant digits carry them through the text file: exact equality.
 void expect_same_state(const io::NavRecord& a, const io::NavRecord& b, int i) {
   EXPECT_EQ(a.t, b.t) << "vehicle " << i;
-  EXPECT_NEAR(a.lat_deg, b.lat_deg, 1e-11) << "vehicle " << i;
-  EXPECT_NEAR(a.lon_deg, b.lon_deg, 1e-11) << "vehicle " << i;
-  EXPECT_NEAR(a.h, b.h, 1e-7) << "vehicle " << i;
-  EXPECT_NEAR(a.v_N, b.v_N, 1e-9) << "vehicle " << i;
-  EXPECT_NEAR(a.v_E, b.v_E, 1e-9) << "vehicle " << i;
-  EXPECT_NEAR(a.v_D, b.v_D, 1e-9) << "vehicle " << i;
-  EXPECT_NEAR(a.roll_deg, b.roll_deg, 1e-9) << "vehicle " << i;
-  EXPECT_NEAR(a.pitch_deg, b.pitch_deg, 1e-9) << "vehicle " << i;
-  EXPECT_NEAR(std::remainder(a.yaw_deg - b.yaw_deg, 360.0), 0.0, 1e-9) << "vehicle " << i;
+  EXPECT_EQ(a.lat_deg, b.lat_deg) << "vehicle " << i;
+  EXPECT_EQ(a.lon_deg, b.lon_deg) << "vehicle " << i;
+  EXPECT_EQ(a.h, b.h) << "vehicle " << i;
+  EXPECT_EQ(a.v_N, b.v_N) << "vehicle " << i;
+  EXPECT_EQ(a.v_E, b.v_E) << "vehicle " << i;
+  EXPECT_EQ(a.v_D, b.v_D) << "vehicle " << i;
+  EXPECT_EQ(a.roll_deg, b.roll_deg) << "vehicle " << i;
+  EXPECT_EQ(a.pitch_deg, b.pitch_deg) << "vehicle " << i;
+  EXPECT_EQ(a.yaw_deg, b.yaw_deg) << "vehicle " << i;
 }
 
 TEST_F(Propagate, EachVehicleGetsTheScalarLibrarysNumbersInEveryOrderThreadCountAndBlocking) {

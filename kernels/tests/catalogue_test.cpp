@@ -2,6 +2,8 @@
 // by lane, lane isolation, and the two motions of seed_test.cpp (at rest; the worked example moving east).
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -21,9 +23,8 @@ namespace {
 using test::kDeg;
 constexpr std::size_t L = kLanes<Batch>;
 
-// Not inlined: with FMA contraction each inlined copy of a step may be contracted differently, and two
-// copies would then differ in the last bit for reasons that have nothing to do with the lanes. One copy of
-// the machine code per kernel makes "the same lane gives the same bits" a fair test.
+// Not inlined: one copy of the machine code per kernel and lane type keeps this file's compile time down.
+// (The bits do not depend on it: the build does not contract, so every inlined copy rounds alike.)
 template <class K, class T>
 [[gnu::noinline]] void step(NavState<T>& s, const std::array<Increment<T>, K::kSamples>& in) {
   K::template step<T>(s, std::span<const Increment<T>, K::kSamples>(in));
@@ -140,18 +141,19 @@ TEST(Catalogue, ScalarAndBatchAgreeLaneByLaneForEveryEntry) {
         step<K>(scalar[i], in_s[i]);
       step<K>(batch, in_b);
     }
+    // The floating-point rule (kernels/README.md) makes every lane the scalar step's bits: all 36 state
+    // fields compared exactly, after 2000 samples.
     for (std::size_t i = 0; i < L; ++i) {
-      const Quat<double> qb{lane_get(batch.q_bn.w, i), lane_get(batch.q_bn.x, i), lane_get(batch.q_bn.y, i),
-                            lane_get(batch.q_bn.z, i)};
-      EXPECT_LT(test::attitude_error(scalar[i].q_bn, qb), 1e-12) << K::kInfo.name << " lane " << i;
-      EXPECT_NEAR(lane_get(batch.v_n.x, i), scalar[i].v_n.x, 1e-9) << K::kInfo.name << " lane " << i;
-      EXPECT_NEAR(lane_get(batch.v_n.y, i), scalar[i].v_n.y, 1e-9) << K::kInfo.name << " lane " << i;
-      EXPECT_NEAR(lane_get(batch.v_n.z, i), scalar[i].v_n.z, 1e-9) << K::kInfo.name << " lane " << i;
-      EXPECT_NEAR(lane_get(batch.lat, i), scalar[i].lat, 1e-12) << K::kInfo.name << " lane " << i;
-      EXPECT_NEAR(lane_get(batch.lon, i), scalar[i].lon, 1e-12) << K::kInfo.name << " lane " << i;
-      EXPECT_NEAR(lane_get(batch.h, i), scalar[i].h, 1e-6) << K::kInfo.name << " lane " << i;
-      for (double v : lane_fields(batch, i))
-        EXPECT_TRUE(std::isfinite(v)) << K::kInfo.name << " lane " << i;
+      std::vector<double> expect;
+      auto copy = scalar[i];
+      copy.for_each_field([&](double& v) { expect.push_back(v); });
+      const std::vector<double> got = lane_fields(batch, i);
+      ASSERT_EQ(got.size(), expect.size());
+      for (std::size_t f = 0; f < got.size(); ++f) {
+        EXPECT_TRUE(std::isfinite(got[f])) << K::kInfo.name << " lane " << i << " field " << f;
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(got[f]), std::bit_cast<std::uint64_t>(expect[f]))
+            << K::kInfo.name << " lane " << i << " field " << f << ": " << got[f] << " vs " << expect[f];
+      }
     }
   });
 }

@@ -66,14 +66,19 @@ TEST(SeedLanes, ScalarAndBatchAgreeAfter10kSteps) {
     }
     step(batch, pack(in));
   }
+  // Bit for bit (the floating-point rule, kernels/README.md), after 10 000 steps of different motions.
   for (std::size_t i = 0; i < L; ++i) {
-    EXPECT_LT(test::attitude_error(scalar[i].q_bn, lane_q(batch, i)), 1e-12) << "lane " << i;
-    EXPECT_NEAR(lane_get(batch.v_n.x, i), scalar[i].v_n.x, 1e-9) << "lane " << i;
-    EXPECT_NEAR(lane_get(batch.v_n.y, i), scalar[i].v_n.y, 1e-9) << "lane " << i;
-    EXPECT_NEAR(lane_get(batch.v_n.z, i), scalar[i].v_n.z, 1e-9) << "lane " << i;
-    EXPECT_NEAR(lane_get(batch.lat, i), scalar[i].lat, 1e-12) << "lane " << i;
-    EXPECT_NEAR(lane_get(batch.lon, i), scalar[i].lon, 1e-12) << "lane " << i;
-    EXPECT_NEAR(lane_get(batch.h, i), scalar[i].h, 1e-6) << "lane " << i;
+    const Quat<double> q = lane_q(batch, i);
+    EXPECT_EQ(q.w, scalar[i].q_bn.w) << "lane " << i;
+    EXPECT_EQ(q.x, scalar[i].q_bn.x) << "lane " << i;
+    EXPECT_EQ(q.y, scalar[i].q_bn.y) << "lane " << i;
+    EXPECT_EQ(q.z, scalar[i].q_bn.z) << "lane " << i;
+    EXPECT_EQ(lane_get(batch.v_n.x, i), scalar[i].v_n.x) << "lane " << i;
+    EXPECT_EQ(lane_get(batch.v_n.y, i), scalar[i].v_n.y) << "lane " << i;
+    EXPECT_EQ(lane_get(batch.v_n.z, i), scalar[i].v_n.z) << "lane " << i;
+    EXPECT_EQ(lane_get(batch.lat, i), scalar[i].lat) << "lane " << i;
+    EXPECT_EQ(lane_get(batch.lon, i), scalar[i].lon) << "lane " << i;
+    EXPECT_EQ(lane_get(batch.h, i), scalar[i].h) << "lane " << i;
   }
 }
 

@@ -1,5 +1,5 @@
-// lane/trig.hpp: the kernels' own sin_cos and the series quaternion coefficients, against long-double libm,
-// and their lanes against the scalar instantiation bit for bit.
+// lane/trig.hpp and lane/atan2.hpp: the kernels' own sin_cos, atan2 and the series quaternion coefficients,
+// against long-double libm, and their lanes against the scalar instantiation bit for bit.
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "strapbench/lane/atan2.hpp"
 #include "strapbench/lane/trig.hpp"
 
 namespace strapbench {
@@ -160,6 +161,59 @@ TEST(HalfSincCosSeries, BatchLanesAreTheScalarResultBitForBit) {
     const auto [ss1, cs1] = half_sinc_cos_series_small(in[i]);
     EXPECT_TRUE(same_bits(lane_get(ss, i), ss1)) << i;
     EXPECT_TRUE(same_bits(lane_get(cs, i), cs1)) << i;
+  }
+}
+
+TEST(Atan2, WithinTwoUlpsOfLongDoubleInEveryQuadrant) {
+  // Points on circles of radii 1e-300..1e300 (the ratio is all that matters, the scale tests the ratio's
+  // division), and near the axes and diagonals, where the octant and quadrant corrections act.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), logr(-300.0, 300.0);
+  double worst = 0.0;
+  for (int i = 0; i < 400000; ++i) {
+    const double a = angle(rng), r = std::pow(10.0, logr(rng));
+    const double y = r * std::sin(a), x = r * std::cos(a);
+    worst = std::max(worst, ulps(atan2_lanes(y, x), std::atan2(static_cast<long double>(y),
+                                                                static_cast<long double>(x))));
+  }
+  for (double eps : {1e-300, 1e-17, 1e-9, 1e-3}) {
+    for (auto [y, x] : {std::pair{eps, 1.0}, {1.0, eps}, {-eps, -1.0}, {1.0 + eps, 1.0}, {1.0, -1.0 - eps},
+                        {-0.4375 - eps, 1.0}, {0.6875 + eps, -1.0}})
+      worst = std::max(worst, ulps(atan2_lanes(y, x), std::atan2(static_cast<long double>(y),
+                                                                  static_cast<long double>(x))));
+  }
+  std::printf("[ measured ] atan2_lanes: %.3f ulp at most\n", worst);
+  EXPECT_LE(worst, 2.0);
+}
+
+TEST(Atan2, ExactValuesAndNonFiniteInput) {
+  EXPECT_EQ(atan2_lanes(0.0, 0.0), 0.0);
+  EXPECT_EQ(atan2_lanes(0.0, 1.0), 0.0);
+  EXPECT_EQ(atan2_lanes(1.0, 0.0), M_PI_2);
+  EXPECT_EQ(atan2_lanes(-1.0, 0.0), -M_PI_2);
+  EXPECT_EQ(atan2_lanes(0.0, -1.0), M_PI);
+  EXPECT_EQ(atan2_lanes(1.0, 1.0), M_PI_4);
+  EXPECT_EQ(atan2_lanes(-2.0, -2.0), -3 * M_PI_4);
+  EXPECT_TRUE(std::isnan(atan2_lanes(std::nan(""), 1.0)));
+  EXPECT_TRUE(std::isnan(atan2_lanes(1.0, std::nan(""))));
+}
+
+TEST(Atan2, EveryLaneIsTheScalarResultBitForBitWhateverItsNeighbours) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    alignas(64) double y[kLanes<Batch>], x[kLanes<Batch>];
+    for (std::size_t i = 0; i < kLanes<Batch>; ++i) {
+      y[i] = u(rng);
+      x[i] = u(rng);
+    }
+    if (trial % 3 == 0)
+      y[trial % kLanes<Batch>] = std::numeric_limits<double>::quiet_NaN();  // a poisoned neighbour
+    if (trial % 5 == 0)
+      x[(trial + 1) % kLanes<Batch>] = 0.0;
+    const Batch a = atan2_lanes(Batch::load_aligned(y), Batch::load_aligned(x));
+    for (std::size_t i = 0; i < kLanes<Batch>; ++i)
+      EXPECT_TRUE(same_bits(lane_get(a, i), atan2_lanes(y[i], x[i]))) << trial << " lane " << i;
   }
 }
 

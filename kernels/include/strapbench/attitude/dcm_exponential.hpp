@@ -14,12 +14,13 @@ namespace strapbench::dcm {
 template <class T>
 inline Mat3<T> exp_skew(const Vec3<T>& phi, const T& a, const T& b) {
   const T x2 = norm2(phi);
-  const T d = T(1.0) - b * x2;
+  const T d = mul_add(-b, x2, T(1.0));
   const Vec3<T> ap = a * phi;
-  const T bxy = b * phi.x * phi.y, bxz = b * phi.x * phi.z, byz = b * phi.y * phi.z;
-  return {{{d + b * phi.x * phi.x, bxy - ap.z, bxz + ap.y},
-           {bxy + ap.z, d + b * phi.y * phi.y, byz - ap.x},
-           {bxz - ap.y, byz + ap.x, d + b * phi.z * phi.z}}};
+  const Vec3<T> bp = b * phi;
+  const T bxy = bp.x * phi.y, bxz = bp.x * phi.z, byz = bp.y * phi.z;
+  return {{{mul_add(bp.x, phi.x, d), bxy - ap.z, bxz + ap.y},
+           {bxy + ap.z, mul_add(bp.y, phi.y, d), byz - ap.x},
+           {bxz - ap.y, byz + ap.x, mul_add(bp.z, phi.z, d)}}};
 }
 
 /// Exact Rodrigues matrix.
@@ -68,7 +69,7 @@ inline Mat3<T> orthonormalized(const Mat3<T>& C) {
   Mat3<T> out;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
-      out.m[r][c] = T(1.5) * C.m[r][c] - T(0.5) * E.m[r][c];
+      out.m[r][c] = mul_add(T(1.5), C.m[r][c], -(T(0.5) * E.m[r][c]));
   return out;
 }
 

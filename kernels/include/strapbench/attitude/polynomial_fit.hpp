@@ -81,7 +81,7 @@ inline std::array<Vec3<T>, N> fit(Get&& get) {
   for (int j = 0; j < N; ++j) {
     c[j] = T(kFitInverse<N>.inv[j][0]) * d[0];
     for (int i = 1; i < N; ++i)
-      c[j] += T(kFitInverse<N>.inv[j][i]) * d[i];
+      c[j] = mul_add(T(kFitInverse<N>.inv[j][i]), d[i], c[j]);
   }
   c[0] += sum;
   return c;

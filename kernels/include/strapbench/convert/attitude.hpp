@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "strapbench/lane/quat.hpp"
+#include "strapbench/lane/atan2.hpp"
 #include "strapbench/lane/trig.hpp"
 
 namespace strapbench {
@@ -27,11 +28,10 @@ inline Quat<T> quat_from_euler(const Euler<T>& e) {
 /// At exactly ±90° roll and yaw are not separable; the split atan2 gives is as good as any.
 template <class T>
 inline Euler<T> euler_from_dcm(const Mat3<T>& C_bn) {
-  using std::atan2;
   using std::sqrt;
   const T c21 = C_bn.m[2][1], c22 = C_bn.m[2][2];
-  return {atan2(c21, c22), atan2(-C_bn.m[2][0], sqrt(c21 * c21 + c22 * c22)),
-          atan2(C_bn.m[1][0], C_bn.m[0][0])};
+  return {lane_atan2(c21, c22), lane_atan2(-C_bn.m[2][0], sqrt(c21 * c21 + c22 * c22)),
+          lane_atan2(C_bn.m[1][0], C_bn.m[0][0])};
 }
 template <class T>
 inline Euler<T> euler_from_quat(const Quat<T>& q_bn) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "strapbench/earth/wgs84.hpp"
+#include "strapbench/lane/atan2.hpp"
 #include "strapbench/lane/trig.hpp"
 
 namespace strapbench {
@@ -22,16 +23,14 @@ inline Vec3<T> ecef_from_geodetic(const T& lat, const T& lon, const T& h) {
 /// Fixed pass count: branch-free in every lane.
 template <class T>
 inline void geodetic_from_ecef(const Vec3<T>& r_e, T& lat, T& lon, T& h) {
-  using std::atan2;
   using std::sqrt;
   const T p = sqrt(r_e.x * r_e.x + r_e.y * r_e.y);
-  lon = atan2(r_e.y, r_e.x);
-  lat = atan2(r_e.z, p * T(1.0 - wgs84::kE2));
+  lon = lane_atan2(r_e.y, r_e.x);
+  lat = lane_atan2(r_e.z, p * T(1.0 - wgs84::kE2));
   for (int i = 0; i < 8; ++i) {
-    using std::sin;
-    const T s = sin(lat);
+    const T s = sin_cos(lat).first;
     const T R_N = wgs84::radii_from_sin(s).R_N;
-    lat = atan2(r_e.z + T(wgs84::kE2) * R_N * s, p);
+    lat = lane_atan2(r_e.z + T(wgs84::kE2) * R_N * s, p);
   }
   const auto [s, c] = sin_cos(lat);
   h = p * c + r_e.z * s - T(wgs84::kA) * sqrt(wgs84::w2_from_sin(s));

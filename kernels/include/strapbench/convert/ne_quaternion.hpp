@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "strapbench/lane/quat.hpp"
+#include "strapbench/lane/atan2.hpp"
 #include "strapbench/lane/trig.hpp"
 
 namespace strapbench {
@@ -49,12 +50,11 @@ inline std::pair<T, T> wander_angle_from_quat_ne(const Quat<T>& q) {
 /// result).
 template <class T>
 inline NePosition<T> geodetic_from_quat_ne(const Quat<T>& q) {
-  using std::atan2;
   using std::sqrt;
   const T n1 = q.w * q.w + q.z * q.z, n2 = q.x * q.x + q.y * q.y;
   const T p = sqrt(n1 * n2);  // cos φ / 2
-  const T lat = atan2(n2 - n1, T(2.0) * p);
-  const T lon = atan2(q.w * q.x - q.z * q.y, -(q.w * q.y + q.z * q.x));
+  const T lat = lane_atan2(n2 - n1, T(2.0) * p);
+  const T lon = lane_atan2(q.w * q.x - q.z * q.y, -(q.w * q.y + q.z * q.x));
   const auto at_pole = p < T(1e-200);
   const T inv = T(1.0) / select(at_pole, T(1.0), p);
   const T ca = select(at_pole, T(1.0), (q.z * q.x - q.w * q.y) * inv);

@@ -62,6 +62,11 @@ template <class T>
 inline Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
   return {mul_add(a.y, b.z, -(a.z * b.y)), mul_add(a.z, b.x, -(a.x * b.z)), mul_add(a.x, b.y, -(a.y * b.x))};
 }
+/// s·a + b per component, each rounded once.
+template <class T>
+inline Vec3<T> mul_add(const std::type_identity_t<T>& s, const Vec3<T>& a, const Vec3<T>& b) {
+  return {mul_add(s, a.x, b.x), mul_add(s, a.y, b.y), mul_add(s, a.z, b.z)};
+}
 template <class T>
 inline T norm2(const Vec3<T>& a) {
   return dot(a, a);

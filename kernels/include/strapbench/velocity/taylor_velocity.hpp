@@ -43,7 +43,7 @@ struct PolynomialTaylor {
     for (int j = 0; j <= M; ++j) {
       Vec3<T> g = T(1.0 / double(j + 1)) * d[0];
       for (int i = 1; i < N; ++i)
-        g += T(1.0 / double(i + j + 1)) * d[i];
+        g = mul_add(T(1.0 / double(i + j + 1)), d[i], g);
       dv += Vec3<T>{dot(R[j][0], g), dot(R[j][1], g), dot(R[j][2], g)};
     }
     return dv;
