@@ -22,3 +22,4 @@ strapbench_add_test(NAME kernels_catalogue_test SOURCES catalogue_test.cpp LIBS 
 strapbench_add_test(NAME kernels_high_order_test SOURCES high_order_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_position_test SOURCES position_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_rotvec_dcm_test SOURCES rotvec_dcm_test.cpp LIBS ${_libs} LABELS unit)
+strapbench_add_test(NAME kernels_wgs84_published_test SOURCES wgs84_published_test.cpp LIBS ${_libs} LABELS unit)
