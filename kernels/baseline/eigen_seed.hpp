@@ -49,9 +49,12 @@ inline double RN(double lat) {
   return wgs84::kA / std::sqrt(1 - wgs84::kE2 * s * s);
 }
 inline double gravity(double lat, double h) {
+  // WGS84 normal gravity: Somigliana's closed form and TR8350.2's second-order height expansion (eq. 4-1,
+  // 4-3).
   const double s2 = std::sin(lat) * std::sin(lat);
-  return wgs84::kGammaA * (1 + wgs84::kG1 * s2 + wgs84::kG2 * s2 * s2) + h * (wgs84::kG3 * s2 + wgs84::kG4) +
-         wgs84::kG5 * h * h;
+  const double g0 = wgs84::kGammaE * (1 + wgs84::kSomiglianaK * s2) / std::sqrt(1 - wgs84::kE2 * s2);
+  return g0 * (1 - 2 / wgs84::kA * (1 + wgs84::kF + wgs84::kM - 2 * wgs84::kF * s2) * h +
+               3 * h * h / (wgs84::kA * wgs84::kA));
 }
 inline Eigen::Vector3d w_ie(double lat) {
   return {wgs84::kOmegaE * std::cos(lat), 0, -wgs84::kOmegaE * std::sin(lat)};

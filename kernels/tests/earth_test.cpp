@@ -20,11 +20,9 @@ TEST(Wgs84, RadiiAtEquatorAndPole) {
   EXPECT_NEAR(pole.R_M, wgs84::kA * wgs84::kA / wgs84::kB, 1e-6);
 }
 
-TEST(Wgs84, NormalGravityMatchesSomiglianaAndFreeAirGradient) {
-  // GRS80 normal gravity at the equator and the pole (Moritz, Geodetic Reference System 1980).
-  EXPECT_NEAR(wgs84::gravity(0.0, 0.0), 9.7803267715, 1e-10);
-  EXPECT_NEAR(wgs84::gravity(M_PI / 2, 0.0), 9.8321863685, 2e-6);
-  // Free-air gradient ≈ −3.086e-6 s⁻² at mid latitude.
+TEST(Wgs84, NormalGravityHasTheFreeAirGradient) {
+  // Free-air gradient ≈ −3.086e-6 s⁻² at mid latitude. The published values of γ (TR8350.2) are checked in
+  // wgs84_published_test.cpp.
   const double grad = (wgs84::gravity(45 * kDeg, 1000.0) - wgs84::gravity(45 * kDeg, 0.0)) / 1000.0;
   EXPECT_NEAR(grad, -3.0855e-6, 2e-9);
 }

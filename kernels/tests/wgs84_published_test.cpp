@@ -84,5 +84,78 @@ TEST(Wgs84Published, EarthRateInNedIsOmegaCosAndMinusOmegaSin) {
   expect_published("w_ie_n.D(45) [rad/s]", w.z, -7292115.0e-11 * M_SQRT1_2, 1e-20);
 }
 
+TEST(Wgs84Published, NormalGravityOnTheEllipsoidMatchesTable34) {
+  // TR8350.2 Table 3.4: γ_e = 9.7803253359 m/s², γ_p = 9.8321849378 m/s² (printed to 1e-10 m/s²).
+  expect_published("gamma_e [m/s2]", wgs84::gravity_from_sin(0.0, 0.0), 9.7803253359, 1e-10);
+  // The model takes the table's k = 0.00193185265241 (printed to 1e-14): γ_e (1 + k)/√(1 − e²) =
+  // 9.832184937859, one unit of γ_p's last printed digit (the table rounds γ_p and k separately; computed
+  // from the defining constants γ_p is 9.83218493786, e.g. Boule's WGS84 prints 9.8321849379). So the
+  // poles are held to one unit, the equator to half of one.
+  expect_published("gamma_p [m/s2]", wgs84::gravity_from_sin(1.0, 0.0), 9.8321849378, 2e-10);
+  expect_published("gamma_-p [m/s2]", wgs84::gravity_from_sin(-1.0, 0.0), 9.8321849378, 2e-10);
+}
+
+// Somigliana's closed form (TR8350.2 eq. 4-1) with the standard's printed γ_e, k and e², and its second-order
+// height expansion (eq. 4-3) with a, 1/f, ω and GM of Table 3.1: written here from the standard's literals,
+// in the closed form the model does not use (a square root, not a series).
+double somigliana_tr8350(double lat, double h) {
+  const double a = 6378137.0, f = 1.0 / 298.257223563, w = 7292115.0e-11, GM = 3986004.418e8;
+  const double gamma_e = 9.7803253359, k = 0.00193185265241, e2 = 6.69437999014e-3;
+  const double b = a * (1.0 - f), m = w * w * a * a * b / GM;
+  const double s2 = std::sin(lat) * std::sin(lat);
+  const double gamma_0 = gamma_e * (1.0 + k * s2) / std::sqrt(1.0 - e2 * s2);
+  return gamma_0 * (1.0 - 2.0 / a * (1.0 + f + m - 2.0 * f * s2) * h + 3.0 * h * h / (a * a));
+}
+
+TEST(Wgs84Published, NormalGravityAtLatitudesAndHeightsIsSomiglianaWithTheSecondOrderHeightTerm) {
+  // The series' own truncation is c_7 γ ≈ 1.6e-15 m/s²; e² printed to 12 digits moves the closed form by
+  // ≤ 2e-16 relative; double rounding of ≈ 20 operations, a few ulp of γ (1.8e-15 m/s²) on each side: bound
+  // 2e-14 m/s² (≈ 10 ulp). A coefficient
+  // changed in its 5th significant digit moves γ by ≥ 1e-13 m/s² where tested (c_5 at the pole, the
+  // smallest that matters: 4.4e-12 · 1e-4 · 9.8 = 4e-15, is below rounding and not a test target).
+  const double bound = 2e-14;
+  double worst = 0.0;
+  for (double lat_deg : {0.0, 10.0, 30.0, 45.0, 60.0, 80.0, 89.0, 90.0, -45.0})
+    for (double h : {0.0, 100.0, 1000.0, 5000.0, 10000.0, 20000.0, -400.0}) {
+      const double lat = lat_deg * kDeg;
+      const double e = std::abs(wgs84::gravity(lat, h) - somigliana_tr8350(lat, h));
+      worst = std::max(worst, e);
+      EXPECT_LT(e, bound) << lat_deg << " deg, " << h << " m";
+    }
+  std::printf("  worst |gravity - Somigliana(4-1) x height(4-3)| = %.2e m/s2, bound %.0e (%.2f of it)\n",
+              worst, bound, worst / bound);
+  // 50-digit values of the same closed form (TR8350.2's γ_e, k, a, 1/f, ω, GM; e² from a and 1/f), printed
+  // to 1e-14 m/s²; they pin the closed form above as well as the model.
+  struct Row {
+    double lat_deg, h, gamma;
+  };
+  for (const Row& r : {Row{45.0, 0.0, 9.80619776937324}, Row{45.0, 1000.0, 9.80311294355269},
+                       Row{45.0, 20000.0, 9.74477605364796}, Row{0.0, 20000.0, 9.71886002384563},
+                       Row{90.0, 5000.0, 9.81678612024960}, Row{30.0, 10000.0, 9.76245326860965}}) {
+    char name[64];
+    std::snprintf(name, sizeof name, "gamma(%g deg, %g m)", r.lat_deg, r.h);
+    expect_published(name, wgs84::gravity(r.lat_deg * kDeg, r.h), r.gamma, 2e-14);
+  }
+}
+
+TEST(Wgs84Published, FreeAirGradientIsTheStandardsSecondOrderTerm) {
+  // ∂γ/∂h at h = 0 is −(2γ_0/a)(1 + f + m − 2f sin²φ): −3.0877e-6 s⁻² at the equator, −3.0855e-6 at 45°
+  // (the textbook free-air gradient, ≈ −0.3086 mGal/m), and the curvature ∂²γ/∂h² = 6γ_0/a², from the
+  // exact polynomial in h by central differences (exact to rounding for a quadratic).
+  for (double lat_deg : {0.0, 45.0, 90.0}) {
+    const double lat = lat_deg * kDeg, d = 1000.0;
+    const double gp = wgs84::gravity(lat, d), g0 = wgs84::gravity(lat, 0.0), gm = wgs84::gravity(lat, -d);
+    const double grad = (gp - gm) / (2 * d), curv = (gp - 2 * g0 + gm) / (d * d);
+    const double f = 1.0 / 298.257223563, m = 0.00344978650684, a = 6378137.0;  // m: TR8350.2 Table 3.4
+    const double s2 = std::sin(lat) * std::sin(lat);
+    const double grad_expected = -2.0 * g0 / a * (1.0 + f + m - 2.0 * f * s2),
+                 curv_expected = 6.0 * g0 / (a * a);
+    std::printf("  %4.0f deg: dgamma/dh %.10e (expected %.10e), d2gamma/dh2 %.6e (expected %.6e)\n", lat_deg,
+                grad, grad_expected, curv, curv_expected);
+    EXPECT_NEAR(grad, grad_expected, 1e-15) << lat_deg;                 // 1e-15 s⁻²: ≈ 3e-10 relative
+    EXPECT_NEAR(curv, curv_expected, 2e-3 * curv_expected) << lat_deg;  // 1e-14 m/s² of rounding / 1e6 m²
+  }
+}
+
 }  // namespace
 }  // namespace strapbench

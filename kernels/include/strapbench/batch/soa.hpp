@@ -151,8 +151,8 @@ inline NavState<double> resting_state() {
 }
 inline Increment<double> resting_increment() {
   constexpr double dt = 0.01;
-  // At the equator ω_ie^n = (ω_e, 0, 0) and g_l^n = (0, 0, γ_a); with C_bn = I the body feels exactly that.
-  return {Vec3<double>{wgs84::kOmegaE * dt, 0.0, 0.0}, Vec3<double>{0.0, 0.0, -wgs84::kGammaA * dt}, dt};
+  // At the equator ω_ie^n = (ω_e, 0, 0) and g_l^n = (0, 0, γ_e); with C_bn = I the body feels exactly that.
+  return {Vec3<double>{wgs84::kOmegaE * dt, 0.0, 0.0}, Vec3<double>{0.0, 0.0, -wgs84::kGammaE * dt}, dt};
 }
 
 }  // namespace strapbench::batch

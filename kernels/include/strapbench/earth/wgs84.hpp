@@ -17,17 +17,41 @@ inline constexpr double kB = kA * (1.0 - kF);      ///< semi-minor axis [m]
 inline constexpr double kOmegaE = 7.292115e-5;     ///< Earth rotation rate ω_e [rad/s]
 inline constexpr double kGM = 3.986004418e14;      ///< gravitational constant [m³/s²]
 
-// Normal gravity series (Torge, Geodesy, 1989; coefficients as used by KF-GINS and many open GNSS/INS codes):
-//   γ(φ, h) = γ_a (1 + c1 sin²φ + c2 sin⁴φ) + h (c3 sin²φ + c4) + c5 h²
-// γ_a is GRS80's equatorial gravity; WGS84's closed Somigliana form differs from it by ≈ 1.4e-6 m/s², far
-// below what any kernel comparison here can see, since kernels and references share this one model. The h
-// terms are the free-air gradient with its latitude and second-order corrections; valid for |h| ≲ 20 km.
-inline constexpr double kGammaA = 9.7803267715;
-inline constexpr double kG1 = 0.0052790414;
-inline constexpr double kG2 = 0.0000232718;
-inline constexpr double kG3 = 0.0000000043977311;
-inline constexpr double kG4 = -0.0000030876910891;
-inline constexpr double kG5 = 0.0000000000007211;
+// WGS84 normal gravity (NIMA TR8350.2, 3rd ed., 2000, §4; NGA.STND.0036):
+//   on the ellipsoid, Somigliana's closed form (TR8350.2 eq. 4-1)
+//     γ_0(φ) = γ_e (1 + k sin²φ) / √(1 − e² sin²φ),
+//   above it, the standard's second-order expansion in h (eq. 4-3)
+//     γ(φ, h) = γ_0 [1 − (2/a)(1 + f + m − 2f sin²φ) h + (3/a²) h²],   m = ω² a² b / GM.
+// γ_0 is evaluated as its Taylor series in s = sin²φ, γ_e Σ_{n≤6} c_n sⁿ, with c_n = α_n + k α_{n−1} and
+// α_n = C(2n, n) (e²/4)ⁿ (the binomial series of (1 − e² s)^{−1/2}): the first dropped term, c_7 γ ≈ 1.6e-15
+// m/s², is below rounding, and the series needs no square root or division. γ_e and k are TR8350.2's
+// Table 3.4 values (γ_p = γ_e (1 + k)/√(1 − e²) = 9.8321849378 m/s² to its printed digits). The expansion
+// in h is the standard's own model; its first dropped (third-order) term is ≈ 4 γ h³/a³, 1.2e-6 m/s² at
+// 20 km. (Before issue 21 this was a GRS80 series, 1.4e-6 m/s² off WGS84 at the equator.)
+inline constexpr double kGammaE = 9.7803253359;           ///< normal gravity at the equator [m/s²]
+inline constexpr double kSomiglianaK = 0.00193185265241;  ///< k = b γ_p / (a γ_e) − 1
+inline constexpr double kM = kOmegaE * kOmegaE * kA * kA * kB / kGM;  ///< m = ω² a² b / GM
+
+namespace detail {
+/// c_n of the series above.
+constexpr double somigliana_coefficient(int n) {
+  double alpha_prev = 1.0, alpha = 1.0;  // α_{n−1}, α_n
+  for (int i = 1; i <= n; ++i) {
+    alpha_prev = alpha;
+    alpha = alpha * (2.0 * i - 1.0) / (2.0 * i) * kE2;
+  }
+  return n == 0 ? 1.0 : alpha + kSomiglianaK * alpha_prev;
+}
+}  // namespace detail
+inline constexpr double kGamma1 = detail::somigliana_coefficient(1);  ///< ≈ 5.27904264e-3
+inline constexpr double kGamma2 = detail::somigliana_coefficient(2);  ///< ≈ 2.32717991e-5
+inline constexpr double kGamma3 = detail::somigliana_coefficient(3);  ///< ≈ 1.26217912e-7
+inline constexpr double kGamma4 = detail::somigliana_coefficient(4);  ///< ≈ 7.30276067e-10
+inline constexpr double kGamma5 = detail::somigliana_coefficient(5);  ///< ≈ 4.36955958e-12
+inline constexpr double kGamma6 = detail::somigliana_coefficient(6);  ///< ≈ 2.66955003e-14
+inline constexpr double kGammaH1 = -2.0 * (1.0 + kF + kM) / kA;       ///< [1/m]
+inline constexpr double kGammaH2 = 4.0 * kF / kA;                     ///< [1/m], times sin²φ
+inline constexpr double kGammaH3 = 3.0 / (kA * kA);                   ///< [1/m²]
 
 /// Meridian radius R_M and prime-vertical radius R_N [m] from sin φ.
 template <class T>
@@ -60,7 +84,11 @@ inline Radii<T> radii(const T& lat) {
 template <class T>
 inline T gravity_from_sin(const T& sin_lat, const T& h) {
   const T s2 = sin_lat * sin_lat;
-  return T(kGammaA) * (T(1.0) + s2 * (T(kG1) + s2 * T(kG2))) + h * (T(kG3) * s2 + T(kG4)) + T(kG5) * h * h;
+  const T series =
+      T(kGamma1) +
+      s2 * (T(kGamma2) + s2 * (T(kGamma3) + s2 * (T(kGamma4) + s2 * (T(kGamma5) + s2 * T(kGamma6)))));
+  const T gamma_0 = T(kGammaE) + T(kGammaE) * (s2 * series);
+  return gamma_0 + gamma_0 * (h * (T(kGammaH1) + T(kGammaH2) * s2 + T(kGammaH3) * h));
 }
 template <class T>
 inline T gravity(const T& lat, const T& h) {
