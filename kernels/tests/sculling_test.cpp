@@ -100,6 +100,33 @@ TEST(Sculling, ClassicalErrorMatchesTheClosedFormAndItsOrder) {
                                               "3-sample");
 }
 
+// The seed kernel's own sculling function (seed.hpp calls it directly, not through the policy above): the
+// same closed forms must hold for it. A 1% change of its 1/12 leaves (1 − 12 c)/12 · A B (ΩT)²
+// uncancelled, 1.04× the ρ_1 = 1/60 term at ΩT = 2π/32 (the ratio moves to ≈ 2). Its ½ does not rectify in
+// classical sculling (Δθ_k × Δv_k averages to zero over a period), so the constant-rate case checks it: there
+// a 1% change adds 0.005 Δθ × Δv, 4.4× the expected ⅙ Δθ × (Δθ × Δv) at |Δθ| = 6.8e-3 rad.
+struct SeedFunctionSculling {
+  static constexpr int kOrder = 4;
+  template <class T, std::size_t N>
+  static Vec3<T> body_dv(const NavState<T>& s, std::span<const Increment<T>, N> in) {
+    static_assert(N == 1);
+    return sculling::one_plus_previous(s.dtheta_prev, s.dvel_prev, in[0].dtheta, in[0].dvel);
+  }
+};
+
+TEST(Sculling, TheSeedsOwnFunctionHasTheOnePlusPreviousClosedFormError) {
+  check_sculling<SeedFunctionSculling, 1>(1.0 / 60.0, SeedFunctionSculling::kOrder, 32, "seed function");
+  const Vec3<double> w{0.7, -1.1, 0.4}, f{3.0, -1.0, -9.8};
+  const double h = 0.005;
+  const Vec3<double> e = constant_body_dv<SeedFunctionSculling, 1>(w, f, h) - exact_constant(w, f, h);
+  const Vec3<double> expected = (-1.0 / 6.0) * cross(w * h, cross(w * h, f * h));
+  const double rel = std::sqrt(norm2(e - expected) / norm2(expected));
+  std::printf(
+      "  seed function, constant rate: |error - (-1/6 dth x (dth x dv))| / |expected| = %.2e (bound 0.01)\n",
+      rel);
+  EXPECT_LT(rel, 0.01);
+}
+
 TEST(Sculling, FourAndFiveSampleFormsAtTheirSecondOrderPart) {
   // For N = 4, 5 the ρ_N term is below rounding wherever its leading term describes it, so check one update:
   // with θ along x only, the z error of Δv_b against ∫θ × f dt (all closed form) is the whole sculling error.
