@@ -52,7 +52,7 @@ std::string meta_json(const MotionInfo& motion, const ParamValues& params, const
        ", \"subintervals\": " + std::to_string(data.rule.subintervals) + "},\n";
   j += "  \"earth_model\": {\"ellipsoid\": \"WGS84\", \"a_m\": " + num(wgs84::kA) +
        ", \"f\": " + num(wgs84::kF) + ", \"omega_e_rad_s\": " + num(wgs84::kOmegaE) +
-       ", \"gravity\": \"normal gravity series (Torge 1989), earth/wgs84.hpp\"},\n";
+       ", \"gravity\": \"WGS84 normal gravity, NIMA TR8350.2 eq. 4-1 x eq. 4-3, earth/wgs84.hpp\"},\n";
   j += "  \"files\": {\"imu\": \"imu.txt\", \"truth\": \"truth.txt\"},\n";
   j += "  \"tool\": " + quoted(std::string("strapbench ") + STRAPBENCH_VERSION) + "\n";
   return j + "}\n";
