@@ -108,7 +108,7 @@ double report(const char* what, double measured, double bound) {
 constexpr double kFreeAir = 3.086e-6;  // |∂γ/∂h| [s⁻²]
 constexpr double kRoundingV = 1e-12;   // [m/s]
 double extrapolation_bound(double dt_prev, double dt) {
-  const double h_miss = 0.5 * 2.0 * (dt / 2) * (dt / 2 + dt_prev);  // ḧ = 2 m/s²
+  const double h_miss = 0.5 * double(PolarClimb{}.a_climb) * (dt / 2) * (dt / 2 + dt_prev);
   return 2.0 * kFreeAir * h_miss * dt + kRoundingV;
 }
 
@@ -134,7 +134,9 @@ TEST(OneStep, SeedExtrapolatesTheMidPointToSecondOrderOverNonUniformSteps) {
 // h term through γ, plus rounding. A 1% change of its ½ in v_mid moves v_mid by 1% (2.7 m/s: Coriolis
 // 4e-4 m/s²), of its ½ in h_mid moves h_mid by 0.005 ḣ Δt = 3.9e-3 m (1.6e-10 m/s, 36× the bound).
 TEST(OneStep, TwoPassMidPointIsSecondOrderWithoutHistory) {
-  auto bound = [](double dt) { return 2.0 * kFreeAir * (0.125 * 2.0 * dt * dt) * dt + kRoundingV; };
+  auto bound = [](double dt) {
+    return 2.0 * kFreeAir * (0.125 * double(PolarClimb{}.a_climb) * dt * dt) * dt + kRoundingV;
+  };
   const LocalError e = one_update<SeedGravityTwoPass>(0.007, 0.013);
   EXPECT_LT(report("seed-gravity-twopass |v - v_true| [m/s]", std::sqrt(norm2(e.v)), bound(0.013)),
             bound(0.013));
