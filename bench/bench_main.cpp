@@ -7,10 +7,11 @@
 // any --benchmark_filter replaces the preset; `--targets` measures the speed targets (targets.hpp). Counters,
 // per benchmark:
 //   vsteps/s, ns/vstep      vehicle-steps (navigation updates of one vehicle, kSamples samples each)
-//   flops/vstep             exact, from the kernel instantiated with a counting scalar (counting.hpp)
-//   GFLOP/s, frac_fma_peak  arithmetic throughput and its fraction of the measured FMA peak (same threads)
-//   B/vstep, frac_triad_bw  modelled memory traffic per vehicle-step and its fraction of the triad bandwidth
-#include "counting.hpp"
+//   flops/vstep             exact, from the kernel instantiated with a counting scalar
+//   (strapbench/census/counting.hpp) GFLOP/s, frac_fma_peak  arithmetic throughput and its fraction of the
+//   measured FMA peak (same threads) B/vstep, frac_triad_bw  modelled memory traffic per vehicle-step and its
+//   fraction of the triad bandwidth
+#include "strapbench/census/counting.hpp"
 
 #include <benchmark/benchmark.h>
 #include <omp.h>

@@ -6,7 +6,7 @@ namespace strapbench::cli {
 /// Each returns the process exit code; argv[first] is the first argument after the subcommand name.
 int cmd_mechanize(int argc, char** argv, int first);
 int cmd_kernels(int argc, char** argv, int first);
-int cmd_suite(int argc, char** argv, int first);
+int cmd_report(int argc, char** argv, int first);
 int cmd_propagate(int argc, char** argv, int first);
 int cmd_reference(int argc, char** argv, int first);
 

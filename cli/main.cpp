@@ -17,8 +17,9 @@ struct Command {
 
 // One line per subcommand.
 constexpr Command kCommands[] = {
-    {"suite", "the main job: seed at rest for 1 h, then every kernel against the reference motions",
-     strapbench::cli::cmd_suite},
+    {"report",
+     "the main job: every kernel x motion x rate against exact references; report, JSON, CSV, plots",
+     strapbench::cli::cmd_report},
     {"mechanize", "run a kernel over an IMU increment file from an initial state",
      strapbench::cli::cmd_mechanize},
     {"kernels", "print the kernel catalogue", strapbench::cli::cmd_kernels},

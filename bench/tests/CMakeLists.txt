@@ -1,5 +1,4 @@
-strapbench_add_test(NAME bench_counting_test SOURCES counting_test.cpp LIBS strapbench::kernels LABELS unit)
-target_include_directories(bench_counting_test PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+strapbench_add_test(NAME bench_counting_test SOURCES counting_test.cpp LIBS strapbench::census LABELS unit)
 
 # The binary end to end, and Google Benchmark's compare.py on its JSON. compare.py is Debian's
 # libbenchmark-tools; it imports scipy, which Debian installs for its own /usr/bin/python3.

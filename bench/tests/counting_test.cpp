@@ -1,7 +1,7 @@
-// The operation census (bench/counting.hpp): Counted counts each operation once, every catalogue kernel's
-// census is the same whatever the input (the kernels are branch-free, so one step counts every step), the
-// counted instantiation computes what T = double computes, and no kernel calls libm's sin or cos (which GCC
-// cannot vectorize).
+// The operation census (census/include/strapbench/census/counting.hpp): Counted counts each operation once,
+// every catalogue kernel's census is the same whatever the input (the kernels are branch-free, so one step
+// counts every step), the counted instantiation computes what T = double computes, and no kernel calls libm's
+// sin or cos (which GCC cannot vectorize).
 #include <array>
 #include <cmath>
 #include <span>
@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "counting.hpp"
+#include "strapbench/census/counting.hpp"
 #include "strapbench/convert/attitude.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 

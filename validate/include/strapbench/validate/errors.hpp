@@ -1,6 +1,7 @@
 // Navigation errors of a kernel's output against reference truth: the metrics every accuracy figure of
 // strapbench is made of. Attitude as the angle of the rotation between the two attitudes; position as metres
-// north/east on the local radii and metres up; velocity as the norm of the NED difference.
+// north/east on the local radii and metres up; velocity as the norm of the NED difference; heading as the
+// down component of the attitude error ψ^n (q_est = q(ψ^n) ⊗ q_true; Titterton & Weston 2004, §12.3).
 #pragma once
 
 #include <cstddef>
@@ -14,16 +15,28 @@
 namespace strapbench::validate {
 
 struct NavErrors {
-  double att_rad = 0;  ///< rotation angle between estimated and true attitude [rad]
-  double vel_mps = 0;  ///< |v_est − v_true| [m/s]
-  double horiz_m = 0;  ///< horizontal position error [m]
-  double vert_m = 0;   ///< |h_est − h_true| [m]
+  double att_rad = 0;      ///< rotation angle between estimated and true attitude [rad]
+  double heading_rad = 0;  ///< |ψ_D|: the down (azimuth) component of the attitude error in NED [rad]
+  double vel_mps = 0;      ///< |v_est − v_true| [m/s]
+  double horiz_m = 0;      ///< horizontal position error [m]
+  double vert_m = 0;       ///< |h_est − h_true| [m]
 
   /// Element-wise maximum.
   void absorb(const NavErrors& e);
 };
 
-/// Errors of one estimated state against the truth record of the same epoch.
+/// A truth record prepared for comparison (radians, the attitude as a quaternion, the local radii), so that
+/// many kernels compared with one reference convert each record once.
+struct TruthEpoch {
+  Quat<double> q_bn;
+  Vec3<double> v_n;
+  double lat, lon, h;  ///< [rad, rad, m]
+  double m_per_rad_north, m_per_rad_east;
+};
+TruthEpoch truth_epoch(const io::NavRecord& truth);
+
+/// Errors of one estimated state against the truth of the same epoch.
+NavErrors nav_error(const TruthEpoch& truth, const NavState<double>& est);
 NavErrors nav_error(const io::NavRecord& truth, const NavState<double>& est);
 
 /// Runs kernel K (scalar path) over a reference's increments from its first truth epoch, and returns the

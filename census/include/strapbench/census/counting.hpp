@@ -1,6 +1,7 @@
-// Counted: a scalar that behaves like double and counts every arithmetic operation done on it, so that a
-// kernel's exact operation count per vehicle-step comes from instantiating the very template the scalar
-// and batch paths run (no hand count to go stale when kernels change).
+// The operation census (strapbench::census). Counted: a scalar that behaves like double and counts every
+// arithmetic operation done on it, so that a kernel's exact operation count per vehicle-step comes from
+// instantiating the very template the scalar and batch paths run (no hand count to go stale when kernels
+// change).
 //
 // The kernels are branch-free (both sides of every select are computed), so the count does not depend on
 // the data: one step on any valid state gives the count of every step. Negation, copies and selects move

@@ -1,0 +1,173 @@
+// strapbench report --out DIR [--quick | --full] [--kernels a,b,…] [--no-plots]: the accuracy study.
+// Runs the matrix (validate/matrix.hpp), analyses it (validate/analysis.hpp) and writes DIR/results.json,
+// DIR/runs.csv, DIR/orders.csv, DIR/closed_forms.csv, DIR/cost.json, the plots (validate/plot_report.py, when
+// /usr/bin/python3 has matplotlib) and DIR/report.md last. Progress on stderr.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "strapbench/io/error.hpp"
+#include "strapbench/io/text_table.hpp"
+#include "strapbench/kernels/catalogue.hpp"
+#include "strapbench/validate/analysis.hpp"
+#include "strapbench/validate/kernel_table.hpp"
+#include "strapbench/validate/matrix.hpp"
+#include "strapbench/validate/reference_set.hpp"
+#include "strapbench/validate/report_files.hpp"
+
+#ifndef STRAPBENCH_BUILD_TYPE
+#define STRAPBENCH_BUILD_TYPE "unknown"
+#endif
+#ifndef STRAPBENCH_PLOT_SCRIPT
+#define STRAPBENCH_PLOT_SCRIPT ""
+#endif
+#ifndef STRAPBENCH_SYSTEM_PYTHON3
+#define STRAPBENCH_SYSTEM_PYTHON3 "/usr/bin/python3"
+#endif
+
+namespace strapbench::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kHelp =
+    "usage: strapbench report --out DIR [--quick | --full] [--kernels NAME,...] [--no-plots]\n"
+    "  every catalogue kernel x motion cases x rates against exact references; writes DIR/report.md,\n"
+    "  DIR/results.json (deterministic), DIR/runs.csv, orders.csv, closed_forms.csv, DIR/cost.json "
+    "(timings)\n"
+    "  and DIR/plot_*.png (validate/plot_report.py with /usr/bin/python3 and matplotlib).\n"
+    "  --quick: a small matrix (about 30 s); default: about 3 min on 2 cores; --full: everything (longer).\n";
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty())
+      out.push_back(item);
+  return out;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string o = "'";
+  for (char c : s)
+    o += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return o + "'";
+}
+
+void progress(const std::string& line) {
+  std::fprintf(stderr, "report: %s\n", line.c_str());
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int cmd_report(int argc, char** argv, int first) {
+  Args args(argc, argv, first, {"help", "quick", "full", "no-plots"});
+  if (args.flag("help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  const std::string dir = args.require("out");
+  const bool quick = args.flag("quick"), full = args.flag("full"), no_plots = args.flag("no-plots");
+  const std::string kernels = args.get_or("kernels", "");
+  args.finish();
+  if (quick && full)
+    throw io::InputError("--quick and --full: give one of them, not both");
+  if (dir.empty())
+    throw io::InputError("--out: empty directory name");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw io::InputError("--out " + dir + ": exists and is not a directory");
+
+  validate::MatrixSpec spec = validate::matrix_spec(quick ? "quick" : full ? "full" : "default");
+  for (const std::string& k : split(kernels)) {
+    if (!find_kernel_info(k))
+      throw io::InputError("--kernels: unknown kernel '" + k + "' (see strapbench kernels)");
+    spec.kernels.push_back(k);
+  }
+  // The report compares against the seed: keep it first when a subset is asked for.
+  if (!spec.kernels.empty() &&
+      std::find(spec.kernels.begin(), spec.kernels.end(), "seed") == spec.kernels.end())
+    spec.kernels.insert(spec.kernels.begin(), "seed");
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw io::InputError("--out " + dir + ": cannot create the directory: " + ec.message());
+
+  std::string command = "strapbench";
+  for (int i = 1; i < argc; ++i)
+    command += " " + std::string(argv[i]);
+  const std::string build = std::string("g++ ") + __VERSION__ + ", " + STRAPBENCH_BUILD_TYPE;
+
+  progress("matrix '" + spec.preset + "': " + std::to_string(spec.cases.size()) + " motion cases");
+  const validate::MatrixResults m = validate::run_matrix(spec, progress);
+  progress("analysing");
+  const validate::Analysis a = validate::analyse(m);
+
+  // Timings: each kernel over one reference (flight, 400 Hz, 10 s), best of three; not part of results.json.
+  progress("timing each kernel (scalar, best of 3)");
+  validate::Timing timing;
+  timing.matrix_seconds = m.total_seconds;
+  timing.reference_seconds = m.reference_seconds;
+  {
+    validate::ReferenceSet refs;
+    const validate::Reference& ref = refs.get("flight", "", 400.0, quick ? 2.0 : 10.0, 90.0);
+    const auto& table = validate::kernel_table();
+    timing.scalar_ns_per_update.assign(table.size(), 0.0);
+    for (int k : m.kernels)
+      timing.scalar_ns_per_update[k] = table[k].time_scalar_ns(ref, 3);
+  }
+
+  const fs::path out(dir);
+  io::write_file_atomic((out / "results.json").string(), validate::results_json(m, a, build));
+  io::write_file_atomic((out / "runs.csv").string(), validate::runs_csv(m));
+  io::write_file_atomic((out / "orders.csv").string(), validate::orders_csv(m, a));
+  io::write_file_atomic((out / "closed_forms.csv").string(), validate::closed_forms_csv(m, a));
+  io::write_file_atomic((out / "cost.json").string(), validate::cost_json(m, timing));
+
+  validate::ReportContext ctx{command, build, timing, {}, ""};
+  for (const auto& e : fs::directory_iterator(out))  // plots of an earlier run would be mistaken for these
+    if (e.path().extension() == ".png" && e.path().filename().string().rfind("plot_", 0) == 0)
+      fs::remove(e.path(), ec);
+  if (no_plots) {
+    ctx.plot_note = "--no-plots given";
+  } else if (std::string(STRAPBENCH_PLOT_SCRIPT).empty() || !fs::exists(STRAPBENCH_PLOT_SCRIPT)) {
+    ctx.plot_note = "validate/plot_report.py not found";
+  } else {
+    progress("plotting (validate/plot_report.py)");
+    const std::string cmd = shell_quote(STRAPBENCH_SYSTEM_PYTHON3) + " " +
+                            shell_quote(STRAPBENCH_PLOT_SCRIPT) + " " +
+                            shell_quote((out / "results.json").string()) + " --out " + shell_quote(dir);
+    const int rc = std::system(cmd.c_str());
+    const int code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    if (code == 0) {
+      for (const auto& e : fs::directory_iterator(out))
+        if (e.path().extension() == ".png" && e.path().filename().string().rfind("plot_", 0) == 0)
+          ctx.plots.push_back(e.path().filename().string());
+      std::sort(ctx.plots.begin(), ctx.plots.end());
+    } else if (code == 3) {
+      ctx.plot_note = "matplotlib is not installed for " + std::string(STRAPBENCH_SYSTEM_PYTHON3) +
+                      " (apt-get install python3-matplotlib; scripts/setup.sh does it)";
+    } else {
+      ctx.plot_note = "validate/plot_report.py failed (exit " + std::to_string(code) + ")";
+    }
+    if (ctx.plots.empty())
+      progress("no plots: " + ctx.plot_note);
+  }
+  io::write_file_atomic((out / "report.md").string(), validate::report_markdown(m, a, ctx));
+  progress("wrote " + (out / "report.md").string() +
+           ", results.json, runs.csv, orders.csv, closed_forms.csv, cost.json" +
+           (ctx.plots.empty() ? std::string() : ", " + std::to_string(ctx.plots.size()) + " plots") + " in " +
+           std::to_string(int(m.total_seconds + 0.5)) +
+           " s; unexplained mismatches: " + std::to_string(a.unexplained));
+  return 0;
+}
+
+}  // namespace strapbench::cli

@@ -1,0 +1,62 @@
+// What the report concludes from the matrix: fitted orders beside the declared ones, the closed-form coning
+// checks, the accuracy–cost Pareto fronts, the recommendation table, and every mismatch with its reason.
+// Pure functions of MatrixResults: deterministic, and testable without running a matrix.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "strapbench/validate/matrix.hpp"
+#include "strapbench/validate/order_fit.hpp"
+
+namespace strapbench::validate {
+
+/// An order mismatch beyond this is flagged (issue #12).
+inline constexpr double kOrderTolerance = 0.3;
+/// A closed form missed by more than this (relative) is flagged.
+inline constexpr double kClosedFormTolerance = 0.05;
+
+struct OrderRow {
+  int kernel = 0, case_index = 0;
+  std::string
+      metric;  ///< coning_drift, att_update_drift, dv_drift (per update); att_max, vel_max (end to end)
+  int declared = -1;  ///< the catalogue's order for this metric; −1 when theory states none for this motion
+  OrderFit fit;
+  bool flagged = false;
+  std::string note;  ///< why a flagged row differs (or what limited the fit)
+};
+
+struct ClosedFormRow {
+  int kernel = 0, case_index = 0;
+  double imu_rate = 0, alpha_rad = 0, omega_radps = 0, omega_T = 0;
+  std::string form;
+  double theory_radps = 0, measured_radps = 0, ratio = 0;
+  std::string limit;  ///< why the closed form is not expected to hold here (empty: it should)
+  bool flagged = false;
+  std::string note;
+};
+
+struct Recommendation {
+  int case_index = 0;
+  std::string need;  ///< e.g. "att <= 1e-06 rad, vel <= 1e-04 m/s"
+  double att_rad = 0, vel_mps = 0;
+  int run = -1;  ///< cheapest run (flops per second) meeting both over the run, −1 when none
+};
+
+struct Analysis {
+  std::vector<OrderRow> orders;
+  std::vector<ClosedFormRow> closed_forms;
+  /// Per case: the runs on the front of (flops per second, max attitude error) and of (…, max velocity
+  /// error).
+  std::vector<std::vector<int>> pareto_att, pareto_vel;
+  std::vector<Recommendation> recommendations;
+  int unexplained = 0;  ///< flagged rows no known reason explains (a bug to chase)
+};
+
+Analysis analyse(const MatrixResults& m);
+
+/// Rounding floors below which an error says nothing about the algorithm's order (analysis.cpp states how
+/// each is estimated). `metric` as in OrderRow.
+double error_floor(const RunResult& r, const std::string& metric);
+
+}  // namespace strapbench::validate

@@ -1,0 +1,58 @@
+// End-to-end navigation errors of one kernel over one reference: max, RMS and final value of each error,
+// the final value as a drift rate in the units the field quotes (deg/h, m/s per h, m/h), and a short error
+// history for plots. The kernel runs on the scalar driver (run/mechanize.hpp) from the truth's first epoch.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "strapbench/run/mechanize.hpp"
+#include "strapbench/validate/errors.hpp"
+#include "strapbench/validate/reference_set.hpp"
+
+namespace strapbench::validate {
+
+struct ErrorStats {
+  double max = 0, rms = 0, final = 0;  ///< over the navigation epochs of a run
+};
+
+struct SeriesPoint {
+  double t, att_rad, vel_mps, pos_m;  ///< [s], [rad], [m/s], [m] (horizontal and vertical combined)
+};
+
+struct NavMetrics {
+  ErrorStats att_rad, heading_rad, vel_mps, horiz_m, vert_m;
+  double att_drift_deg_h = 0;      ///< final attitude error / run time [deg/h]
+  double heading_drift_deg_h = 0;  ///< final heading error / run time [deg/h]
+  double vel_drift_mps_h = 0;      ///< final velocity error / run time [m/s per h]
+  double horiz_drift_m_h = 0;      ///< final horizontal error / run time [m/h]
+  long updates = 0;
+  bool finite = true;  ///< every epoch's errors finite
+  std::vector<SeriesPoint> series;
+};
+
+/// Accumulates the errors of successive epochs; keeps about `series_points` evenly spaced epochs.
+class NavAccumulator {
+ public:
+  NavAccumulator(long updates, int series_points);
+  void add(double t, const NavErrors& e);
+  NavMetrics finish(double run_seconds);
+
+ private:
+  NavMetrics m_;
+  NavErrors sum2_, last_;
+  long stride_, count_ = 0;
+};
+
+/// Kernel K over the whole reference; `series_points` = 0 keeps no history.
+template <class K>
+NavMetrics nav_metrics(const Reference& ref, int series_points) {
+  NavState<double> s = ref.initial;
+  NavAccumulator acc(long(ref.samples.size()) / K::kSamples, series_points);
+  const std::size_t used = mechanize<K>(s, ref.samples, [&](std::size_t last, const NavState<double>& st) {
+    acc.add(ref.t[last + 1], nav_error(ref.truth[last + 1], st));
+  });
+  return acc.finish(ref.t[used] - ref.t[0]);
+}
+
+}  // namespace strapbench::validate

@@ -1,0 +1,34 @@
+// The report's files: results.json (every number, deterministic: no timings), runs.csv / orders.csv /
+// closed_forms.csv (the same numbers as tables), cost.json (timings: machine- and load-dependent, kept apart
+// so that two runs can be compared byte for byte on results.json), report.md (for people).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "strapbench/validate/analysis.hpp"
+#include "strapbench/validate/matrix.hpp"
+
+namespace strapbench::validate {
+
+std::string results_json(const MatrixResults& m, const Analysis& a, const std::string& build);
+std::string runs_csv(const MatrixResults& m);
+std::string orders_csv(const MatrixResults& m, const Analysis& a);
+std::string closed_forms_csv(const MatrixResults& m, const Analysis& a);
+
+struct Timing {
+  std::vector<double> scalar_ns_per_update;  ///< per kernel_table() entry (0: not measured)
+  double matrix_seconds = 0, reference_seconds = 0;
+};
+std::string cost_json(const MatrixResults& m, const Timing& t);
+
+struct ReportContext {
+  std::string command;  ///< the exact command line
+  std::string build;    ///< compiler, build type, commit
+  Timing timing;
+  std::vector<std::string> plots;  ///< PNG file names, relative to the report's directory
+  std::string plot_note;           ///< why there are none, when there are none
+};
+std::string report_markdown(const MatrixResults& m, const Analysis& a, const ReportContext& ctx);
+
+}  // namespace strapbench::validate

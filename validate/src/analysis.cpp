@@ -1,0 +1,245 @@
+#include "strapbench/validate/analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+
+#include "strapbench/reference/catalogue.hpp"
+#include "strapbench/validate/kernel_table.hpp"
+#include "strapbench/validate/theory.hpp"
+
+namespace strapbench::validate {
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// The closed forms and declared orders are for coning in inertial space; the reference cones on the rotating
+// Earth, and cross terms of ω_ie with the cone rates, outside every closed form, show once the coning drift
+// itself is below ~1e-13 rad per update (they depend on latitude: moving coning-3e-4rad-20Hz from 45° to 0°
+// moved quat4's ratio to the closed form at 400 Hz from 3.94 to 2.69, the ρ_4 term being latitude-free).
+constexpr const char* kEarthNote =
+    "Earth-rate cross terms: below ~1e-13 rad per update the coning drift shows the cross terms of the Earth "
+    "rate with the cone rates, outside the inertial-space closed form (latitude-dependent)";
+
+std::string fmt(const char* f, double a, double b = 0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+
+// Largest α [rad] for which a kernel's coning order is its ρ_N term (theory.hpp); the polynomial/Taylor
+// kernel has no α⁴ term.
+bool alpha4_regime(const KernelInfo& k, double alpha) {
+  return coning_theory_limit(k, alpha, 0.0, 1.0, 1.0) == "alpha^4 term";
+}
+
+struct CaseParams {
+  double alpha = 0, omega = 0;
+};
+
+CaseParams case_params(const MotionCase& c) {
+  if (!c.coning)
+    return {};
+  reference::ParamValues p;
+  reference::make_motion(c.motion, c.params, &p);
+  return {p.get("alpha"), p.get("omega")};
+}
+
+double metric_value(const RunResult& r, const std::string& metric) {
+  if (metric == "coning_drift")
+    return r.algorithm.coning_drift_radps;
+  if (metric == "att_update_drift")
+    return r.algorithm.att_update_drift_radps;
+  if (metric == "dv_drift")
+    return r.algorithm.dv_drift_mps2;
+  if (metric == "att_max")
+    return r.nav.att_rad.max;
+  return r.nav.vel_mps.max;
+}
+
+}  // namespace
+
+// Floors: a per-update error of a few ulps of the update's own size, if it were biased, gives a drift of
+// 10 ε |ϕ| / T (rad/s) or 10 ε |Δv| / T (m/s²); a run of n updates accumulates at most ~10 ε n in attitude
+// (unit-quaternion products, ≈ 1e-16 rad per update measured at rest) and ~1e-14 n m/s in velocity.
+double error_floor(const RunResult& r, const std::string& metric) {
+  const double T = 1.0 / r.nav_rate;
+  if (metric == "coning_drift" || metric == "att_update_drift")
+    return 10 * kEps * r.algorithm.phi_mean_rad / T;
+  if (metric == "dv_drift")
+    return 10 * kEps * r.algorithm.dv_mean_mps / T;
+  if (metric == "att_max")
+    return 10 * kEps * double(r.nav.updates);
+  return 1e-14 * double(r.nav.updates);
+}
+
+Analysis analyse(const MatrixResults& m) {
+  const auto& table = kernel_table();
+  Analysis a;
+  const std::size_t n_cases = m.spec.cases.size();
+  a.pareto_att.resize(n_cases);
+  a.pareto_vel.resize(n_cases);
+  // Runs of the equal-IMU-rate view by (case, kernel), ascending rate.
+  std::map<std::pair<int, int>, std::vector<int>> series;
+  for (std::size_t i = 0; i < m.runs.size(); ++i)
+    if (m.runs[i].imu_view)
+      series[{m.runs[i].case_index, m.runs[i].kernel}].push_back(int(i));
+
+  for (auto& [key, idx] : series) {
+    const auto [c, k] = key;
+    const MotionCase& mc = m.spec.cases[c];
+    const KernelInfo& info = *table[k].info;
+    const CaseParams cp = case_params(mc);
+    std::vector<std::string> metrics = {"att_max", "vel_max"};
+    if (mc.algorithm)
+      metrics.insert(metrics.begin(), {"coning_drift", "att_update_drift", "dv_drift"});
+    for (const std::string& metric : metrics) {
+      if (metric == "coning_drift" && !m.runs[idx.front()].algorithm.has_coning)
+        continue;
+      std::vector<double> h, e, fl;
+      for (auto it = idx.begin(); it != idx.end(); ++it) {  // ascending rate: coarse to fine
+        const RunResult& r = m.runs[*it];
+        h.push_back(1.0 / r.imu_rate);
+        e.push_back(metric_value(r, metric));
+        fl.push_back(error_floor(r, metric));
+      }
+      OrderRow row;
+      row.kernel = k;
+      row.case_index = c;
+      row.metric = metric;
+      row.fit = fit_order(h, e, fl);
+      // Theory states the order of the per-update coning drift for classical coning, and of the per-update
+      // Δv error for classical sculling; the polynomial/Taylor kernel has only a whole attitude update.
+      const bool coning_metric = metric == "coning_drift" ||
+                                 (metric == "att_update_drift" && !m.runs[idx.front()].algorithm.has_coning);
+      if (mc.coning && coning_metric)
+        row.declared = info.coning_order;
+      if (mc.sculling && metric == "dv_drift")
+        row.declared = info.sculling_order;
+      if (row.declared >= 0) {
+        const bool off = !row.fit.ok || std::abs(row.fit.order - row.declared) > kOrderTolerance;
+        row.flagged = off;
+        if (!row.fit.ok) {
+          row.note = "floor reached: " + std::to_string(row.fit.points) + " rate(s) above the rounding floor";
+        } else if (off && mc.coning && alpha4_regime(info, cp.alpha) && info.name != "taylor4") {
+          row.note =
+              fmt("alpha^4 term dominates at alpha = %.3g rad (third-order terms of phi that no "
+                  "cross-product form models; kernels/README.md, Orders)",
+                  cp.alpha);
+        } else if (off && mc.sculling && !table[k].rotation_exact && std::abs(row.fit.order - 2.0) < 0.5) {
+          row.note =
+              "the classical rotation term 1/2 dth x dv leaves 1/6 dth x (dth x dv), second order, "
+              "rectified by the roll: it dominates the sculling term";
+        } else if (off && mc.coning) {
+          // Refit where the series in ΩT converges fast (theory.hpp's bound): the coarse rates carry the
+          // next terms of the series.
+          std::vector<double> h2, e2, f2;
+          for (std::size_t i = 0; i < h.size(); ++i)
+            if (coning_theory_limit(info, cp.alpha, cp.omega, h[i], 1.0) != "higher terms in WT")
+              h2.push_back(h[i]), e2.push_back(e[i]), f2.push_back(fl[i]);
+          const OrderFit f = fit_order(h2, e2, f2, 2);
+          // Drift per update at the finest rate of the fit.
+          const double finest =
+              e[std::size_t(row.fit.points) - 1] * h[std::size_t(row.fit.points) - 1] * info.samples;
+          if (f.ok && std::abs(f.order - row.declared) <= kOrderTolerance)
+            row.note =
+                fmt("higher terms in WT at the coarse rates; over the fine rates the order is %.2f", f.order);
+          else if (finest < 1e-13)
+            row.note = kEarthNote;
+          else
+            row.note = "UNEXPLAINED";
+        } else if (off) {
+          row.note = "UNEXPLAINED";
+        } else if (row.fit.floor_reached) {
+          row.note = "fitted above the floor";
+        }
+        if (row.flagged && row.note == "UNEXPLAINED")
+          ++a.unexplained;
+      }
+      a.orders.push_back(row);
+    }
+
+    // Closed-form coning drift, rate by rate.
+    if (mc.coning && mc.algorithm && m.runs[idx.front()].algorithm.has_coning) {
+      for (int i : idx) {
+        const RunResult& r = m.runs[i];
+        const double h = 1.0 / r.imu_rate;
+        const auto th = coning_theory(info, cp.alpha, cp.omega, h);
+        if (!th)
+          continue;
+        ClosedFormRow row;
+        row.kernel = k;
+        row.case_index = c;
+        row.imu_rate = r.imu_rate;
+        row.alpha_rad = cp.alpha;
+        row.omega_radps = cp.omega;
+        row.omega_T = cp.omega * h * info.samples;
+        row.form = th->form;
+        row.theory_radps = th->drift_radps;
+        row.measured_radps = r.algorithm.coning_drift_radps;
+        row.ratio = row.measured_radps / row.theory_radps;
+        row.limit = coning_theory_limit(info, cp.alpha, cp.omega, h, row.measured_radps);
+        row.flagged = !(std::abs(row.ratio - 1.0) <= kClosedFormTolerance);
+        if (row.flagged) {
+          if (row.limit == "floor")
+            row.note = "floor: drift per update below 5e-15 rad";
+          else if (row.limit == "alpha^4 term")
+            row.note = "alpha^4 term dominates (ratio > 1 grows with alpha^2)";
+          else if (row.limit == "higher terms in WT")
+            row.note = fmt("higher terms of the series at WT = %.2f", row.omega_T);
+          else if (row.theory_radps * info.samples / r.imu_rate < 1e-13)
+            row.note = kEarthNote;
+          else
+            row.note = "UNEXPLAINED", ++a.unexplained;
+        }
+        a.closed_forms.push_back(row);
+      }
+    }
+  }
+
+  // Pareto fronts over every run of a case (both views): cheapest first, kept when it beats every cheaper
+  // run.
+  for (std::size_t c = 0; c < n_cases; ++c) {
+    std::vector<int> idx;
+    for (std::size_t i = 0; i < m.runs.size(); ++i)
+      if (m.runs[i].case_index == int(c))
+        idx.push_back(int(i));
+    auto front = [&](auto err) {
+      std::vector<int> s = idx;
+      std::stable_sort(s.begin(), s.end(), [&](int x, int y) {
+        const double cx = m.runs[x].flops_per_second, cy = m.runs[y].flops_per_second;
+        return cx != cy ? cx < cy : err(m.runs[x]) < err(m.runs[y]);
+      });
+      std::vector<int> f;
+      double best = std::numeric_limits<double>::infinity();
+      for (int i : s)
+        if (err(m.runs[i]) < best)
+          best = err(m.runs[i]), f.push_back(i);
+      return f;
+    };
+    a.pareto_att[c] = front([](const RunResult& r) { return r.nav.att_rad.max; });
+    a.pareto_vel[c] = front([](const RunResult& r) { return r.nav.vel_mps.max; });
+
+    const struct { double att, vel; } needs[] = {{1e-4, 1e-2}, {1e-6, 1e-4}, {1e-8, 1e-6}};
+    for (const auto& nd : needs) {
+      Recommendation rec;
+      rec.case_index = int(c);
+      rec.att_rad = nd.att;
+      rec.vel_mps = nd.vel;
+      rec.need = fmt("att <= %.0e rad, vel <= %.0e m/s", nd.att, nd.vel);
+      double best = std::numeric_limits<double>::infinity();
+      for (int i : idx) {
+        const RunResult& r = m.runs[i];
+        if (r.nav.att_rad.max <= nd.att && r.nav.vel_mps.max <= nd.vel && r.flops_per_second < best)
+          best = r.flops_per_second, rec.run = i;
+      }
+      a.recommendations.push_back(rec);
+    }
+  }
+  return a;
+}
+
+}  // namespace strapbench::validate

@@ -1,0 +1,67 @@
+#include "strapbench/validate/nav_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace strapbench::validate {
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+template <class F>
+void for_each_error(NavErrors& e, F&& f) {
+  f(e.att_rad), f(e.heading_rad), f(e.vel_mps), f(e.horiz_m), f(e.vert_m);
+}
+
+}  // namespace
+
+NavAccumulator::NavAccumulator(long updates, int series_points)
+    : stride_(series_points > 0 ? std::max(1L, updates / series_points) : 0) {
+  if (series_points > 0)
+    m_.series.reserve(std::size_t(series_points) + 2);
+}
+
+void NavAccumulator::add(double t, const NavErrors& e) {
+  m_.att_rad.max = std::max(m_.att_rad.max, e.att_rad);
+  m_.heading_rad.max = std::max(m_.heading_rad.max, e.heading_rad);
+  m_.vel_mps.max = std::max(m_.vel_mps.max, e.vel_mps);
+  m_.horiz_m.max = std::max(m_.horiz_m.max, e.horiz_m);
+  m_.vert_m.max = std::max(m_.vert_m.max, e.vert_m);
+  sum2_.att_rad += e.att_rad * e.att_rad;
+  sum2_.heading_rad += e.heading_rad * e.heading_rad;
+  sum2_.vel_mps += e.vel_mps * e.vel_mps;
+  sum2_.horiz_m += e.horiz_m * e.horiz_m;
+  sum2_.vert_m += e.vert_m * e.vert_m;
+  NavErrors copy = e;
+  for_each_error(copy, [&](double v) { m_.finite = m_.finite && std::isfinite(v); });
+  ++count_;
+  if (stride_ > 0 && count_ % stride_ == 0)
+    m_.series.push_back({t, e.att_rad, e.vel_mps, std::hypot(e.horiz_m, e.vert_m)});
+  last_ = e;
+}
+
+NavMetrics NavAccumulator::finish(double run_seconds) {
+  const double n = double(std::max(1L, count_));
+  m_.att_rad.rms = std::sqrt(sum2_.att_rad / n);
+  m_.heading_rad.rms = std::sqrt(sum2_.heading_rad / n);
+  m_.vel_mps.rms = std::sqrt(sum2_.vel_mps / n);
+  m_.horiz_m.rms = std::sqrt(sum2_.horiz_m / n);
+  m_.vert_m.rms = std::sqrt(sum2_.vert_m / n);
+  m_.att_rad.final = last_.att_rad;
+  m_.heading_rad.final = last_.heading_rad;
+  m_.vel_mps.final = last_.vel_mps;
+  m_.horiz_m.final = last_.horiz_m;
+  m_.vert_m.final = last_.vert_m;
+  const double hours = run_seconds / 3600.0;
+  if (hours > 0) {
+    m_.att_drift_deg_h = last_.att_rad * kDegPerRad / hours;
+    m_.heading_drift_deg_h = last_.heading_rad * kDegPerRad / hours;
+    m_.vel_drift_mps_h = last_.vel_mps / hours;
+    m_.horiz_drift_m_h = last_.horiz_m / hours;
+  }
+  m_.updates = count_;
+  return std::move(m_);
+}
+
+}  // namespace strapbench::validate

@@ -1,0 +1,272 @@
+// report.md: the matrix and its analysis for people. Every number comes from the same structures as
+// results.json; the timing section is the only part that changes between two runs.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <string>
+
+#include "strapbench/validate/kernel_table.hpp"
+#include "strapbench/validate/report_files.hpp"
+
+namespace strapbench::validate {
+
+namespace {
+
+std::string f(const char* fmt, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, fmt, x);
+  return b;
+}
+std::string e1(double x) {
+  return f("%.1e", x);
+}
+std::string name(int k) {
+  return std::string(kernel_table()[k].info->name);
+}
+std::string hz(double r) {
+  return f("%g", r);
+}
+
+const RunResult* find_run(const MatrixResults& m, int c, int k, double imu_rate) {
+  for (const RunResult& r : m.runs)
+    if (r.case_index == c && r.kernel == k && r.imu_rate == imu_rate)
+      return &r;
+  return nullptr;
+}
+
+std::string run_label(const MatrixResults& m, int i) {
+  const RunResult& r = m.runs[i];
+  return name(r.kernel) + " @ " + hz(r.imu_rate) + " Hz";
+}
+
+}  // namespace
+
+std::string report_markdown(const MatrixResults& m, const Analysis& a, const ReportContext& ctx) {
+  const auto& table = kernel_table();
+  std::string o = "# strapbench accuracy report (" + m.spec.preset + ")\n\n";
+  o += "Made by `" + ctx.command + "`; build: " + ctx.build +
+       ". Every number is also in `results.json` and the CSV files beside this report; the plots are made "
+       "from `results.json` by `validate/plot_report.py`.\n\n";
+  o += "Errors are kernel output minus an exact reference (reference/README.md), IMU increments free of "
+       "sensor errors: what is left is the algorithms' own error. *att*: angle of the attitude error "
+       "rotation; *vel*: |Δv^n|; max over each run. Algorithm errors (per update, against the exact "
+       "body-frame ϕ_k and ∫C f dt) are drifts |Σ error| / run time.\n\n";
+
+  // Cases.
+  o += "## Matrix\n\n" + std::to_string(m.kernels.size()) + " kernels × " +
+       std::to_string(m.spec.cases.size()) + " motion cases; equal IMU rate: ";
+  for (double r : m.spec.rates)
+    o += hz(r) + " ";
+  o += "Hz; equal navigation-update rate: N × ";
+  for (double r : m.spec.nav_rates)
+    o += hz(r) + " ";
+  o += "Hz; " + std::to_string(m.runs.size()) +
+       " runs.\n\n| case | motion | parameters | duration [s] | from t [s] | what "
+       "|\n|---|---|---|---|---|---|\n";
+  for (const MotionCase& c : m.spec.cases)
+    o += "| " + c.id + " | " + c.motion + " | " + (c.params.empty() ? "defaults" : c.params) + " | " +
+         f("%g", c.duration) + " | " + f("%g", c.t0) + " | " + c.what + " |\n";
+
+  // Headline: per case, seed against the best kernel at the lowest rate, and the recommendations.
+  const double r0 = m.spec.rates.front();
+  o += "\n## Headline: the seed against the best kernel at " + hz(r0) + " Hz IMU rate\n\n";
+  o += "| case | seed att [rad] | seed vel [m/s] | best att [rad] (kernel) | best vel [m/s] (kernel) "
+       "|\n|---|---|---|---|---|\n";
+  for (std::size_t c = 0; c < m.spec.cases.size(); ++c) {
+    const RunResult* seed = find_run(m, int(c), m.kernels.front(), r0);
+    const RunResult *ba = nullptr, *bv = nullptr;
+    for (const RunResult& r : m.runs) {
+      if (r.case_index != int(c) || r.imu_rate != r0)
+        continue;
+      if (!ba || r.nav.att_rad.max < ba->nav.att_rad.max)
+        ba = &r;
+      if (!bv || r.nav.vel_mps.max < bv->nav.vel_mps.max)
+        bv = &r;
+    }
+    if (!seed || !ba || !bv)
+      continue;
+    o += "| " + m.spec.cases[c].id + " | " + e1(seed->nav.att_rad.max) + " | " + e1(seed->nav.vel_mps.max) +
+         " | " + e1(ba->nav.att_rad.max) + " (" + name(ba->kernel) + ") | " + e1(bv->nav.vel_mps.max) + " (" +
+         name(bv->kernel) + ") |\n";
+  }
+
+  o +=
+      "\n## Recommendation: the cheapest kernel and IMU rate meeting each need\n\n"
+      "Cost = census flops per update × update rate (flops per second of navigation, one vehicle); needs are "
+      "the largest attitude and velocity error over the case's run; only the rates of the matrix are "
+      "tried.\n\n"
+      "| case | need | kernel | IMU rate [Hz] | update rate [Hz] | Mflop/s | att [rad] | vel [m/s] "
+      "|\n|---|---|---|---|---|---|---|---|\n";
+  for (const Recommendation& r : a.recommendations) {
+    o += "| " + m.spec.cases[r.case_index].id + " | " + r.need + " | ";
+    if (r.run < 0) {
+      o += "none in the matrix | | | | | |\n";
+      continue;
+    }
+    const RunResult& x = m.runs[r.run];
+    o += name(x.kernel) + " | " + hz(x.imu_rate) + " | " + hz(x.nav_rate) + " | " +
+         f("%.3g", x.flops_per_second / 1e6) + " | " + e1(x.nav.att_rad.max) + " | " + e1(x.nav.vel_mps.max) +
+         " |\n";
+  }
+
+  // Orders.
+  o += "\n## Orders against theory\n\nFitted p of error ≈ c·h^p (least squares on log error against log h "
+       "over "
+       "the rates above the rounding floor, coarse to fine until the error stops falling), beside the "
+       "declared "
+       "order, for the metric theory states it for: the per-update coning drift on classical coning, the "
+       "per-update Δv drift on classical sculling. A mismatch beyond ±" +
+       f("%.1f", kOrderTolerance) + " is flagged with its reason.\n\n";
+  std::map<int, std::vector<const OrderRow*>> by_kernel;
+  std::vector<int> order_cases;
+  for (const OrderRow& r : a.orders)
+    if (r.declared >= 0) {
+      by_kernel[r.kernel].push_back(&r);
+      if (std::find(order_cases.begin(), order_cases.end(), r.case_index) == order_cases.end())
+        order_cases.push_back(r.case_index);
+    }
+  std::sort(order_cases.begin(), order_cases.end());
+  o += "| kernel | N | coning | sculling |";
+  for (int c : order_cases)
+    o += " " + m.spec.cases[c].id + " |";
+  o += "\n|---|---|---|---|";
+  for (std::size_t i = 0; i < order_cases.size(); ++i)
+    o += "---|";
+  o += "\n";
+  for (int k : m.kernels) {
+    const KernelInfo& info = *table[k].info;
+    o += "| " + name(k) + " | " + std::to_string(info.samples) + " | " + std::to_string(info.coning_order) +
+         " | " + std::to_string(info.sculling_order) + " |";
+    for (int c : order_cases) {
+      const OrderRow* row = nullptr;
+      for (const OrderRow* r : by_kernel[k])
+        if (r->case_index == c)
+          row = r;
+      o += row ? (row->fit.points >= 2 ? " " + f("%.2f", row->fit.order) : std::string(" –")) +
+                     (row->flagged ? " ⚑" : "") + " |"
+               : " |";
+    }
+    o += "\n";
+  }
+  o += "\nFlagged orders (⚑) and their reasons:\n\n";
+  std::map<std::string, std::vector<std::string>> reasons;
+  for (const OrderRow& r : a.orders)
+    if (r.flagged)
+      reasons[r.note].push_back(
+          name(r.kernel) + " on " + m.spec.cases[r.case_index].id +
+          (r.fit.points >= 2 ? f(" (%.2f", r.fit.order) + ", declared " + std::to_string(r.declared) + ")"
+                             : " (declared " + std::to_string(r.declared) + ")"));
+  if (reasons.empty())
+    o += "- none\n";
+  for (const auto& [note, who] : reasons) {
+    o += "- **" + note + "**: ";
+    for (std::size_t i = 0; i < who.size(); ++i)
+      o += (i ? "; " : "") + who[i];
+    o += "\n";
+  }
+
+  // Closed forms.
+  int applicable = 0, applicable_ok = 0;
+  std::map<std::string, int> flagged_by_reason;
+  for (const ClosedFormRow& r : a.closed_forms) {
+    if (r.limit.empty()) {
+      ++applicable;
+      applicable_ok += !r.flagged;
+    }
+    if (r.flagged)
+      ++flagged_by_reason[r.note];
+  }
+  o += "\n## Closed-form coning drift\n\nMeasured per-update coning drift of each kernel's rotation vector "
+       "against "
+       "ρ_N α²Ω(ΩT)^{2N} (N-sample, Ignagni 1998), α²Ω(Ωh)⁴/60 (one-plus-previous) and α²Ω(Ωh)²/12 (none), "
+       "within " +
+       f("%.0f", 100 * kClosedFormTolerance) + "%. Of " + std::to_string(a.closed_forms.size()) +
+       " comparisons, " + std::to_string(applicable) +
+       " are where the closed form should hold (α below the α⁴ regime, ΩT where the "
+       "leading term dominates, above the floor): " +
+       std::to_string(applicable_ok) + " within " + f("%.0f", 100 * kClosedFormTolerance) + "%.\n\n";
+  o += "| kernel | case | IMU rate [Hz] | ΩT | form | theory [rad/s] | measured [rad/s] | ratio "
+       "|\n|---|---|---|---|---|---|---|---|\n";
+  for (const ClosedFormRow& r : a.closed_forms)
+    if (r.limit.empty())
+      o += "| " + name(r.kernel) + " | " + m.spec.cases[r.case_index].id + " | " + hz(r.imu_rate) + " | " +
+           f("%.3f", r.omega_T) + " | " + r.form + " | " + f("%.4e", r.theory_radps) + " | " +
+           f("%.4e", r.measured_radps) + " | " + f("%.4f", r.ratio) + (r.flagged ? " ⚑" : "") + " |\n";
+  o += "\nThe other comparisons flagged beyond " + f("%.0f", 100 * kClosedFormTolerance) +
+       "%, by reason (each row in closed_forms.csv):\n\n";
+  if (flagged_by_reason.empty())
+    o += "- none\n";
+  for (const auto& [note, n] : flagged_by_reason)
+    o += "- " + note + ": " + std::to_string(n) + "\n";
+  o += "\nUnexplained mismatches: " + std::to_string(a.unexplained) + ".\n";
+
+  // Equal IMU rate and equal update rate tables.
+  o += "\n## Errors by case\n\nLargest attitude error [rad] / largest velocity error [m/s] over the run. "
+       "First at "
+       "equal IMU sample rate (columns: IMU rate), then at equal navigation-update rate (columns: update "
+       "rate; an "
+       "N-sample kernel on N times the samples).\n";
+  for (std::size_t c = 0; c < m.spec.cases.size(); ++c) {
+    for (int view = 0; view < 2; ++view) {
+      const auto& cols = view == 0 ? m.spec.rates : m.spec.nav_rates;
+      o += "\n### " + m.spec.cases[c].id + (view == 0 ? " — equal IMU rate" : " — equal update rate") +
+           "\n\n| kernel |";
+      for (double r : cols)
+        o += " " + hz(r) + " Hz |";
+      o += "\n|---|";
+      for (std::size_t i = 0; i < cols.size(); ++i)
+        o += "---|";
+      o += "\n";
+      for (int k : m.kernels) {
+        o += "| " + name(k) + " |";
+        for (double col : cols) {
+          const RunResult* r = find_run(m, int(c), k, view == 0 ? col : col * table[k].info->samples);
+          o += r ? " " + e1(r->nav.att_rad.max) + " / " + e1(r->nav.vel_mps.max) + " |" : " |";
+        }
+        o += "\n";
+      }
+    }
+  }
+
+  // Pareto.
+  o += "\n## Accuracy against cost: Pareto fronts\n\nPer case, the runs (kernel @ IMU rate, both views) that "
+       "no "
+       "other run beats in both cost (flops per second) and largest error, cheapest first.\n\n| case | "
+       "attitude front | velocity front |\n|---|---|---|\n";
+  for (std::size_t c = 0; c < m.spec.cases.size(); ++c) {
+    auto line = [&](const std::vector<int>& v) {
+      std::string s;
+      for (std::size_t i = 0; i < v.size(); ++i)
+        s += (i ? ", " : "") + run_label(m, v[i]);
+      return s;
+    };
+    o += "| " + m.spec.cases[c].id + " | " + line(a.pareto_att[c]) + " | " + line(a.pareto_vel[c]) + " |\n";
+  }
+
+  // Cost.
+  o += "\n## Cost per update\n\nCensus: exact operation count of one update (census/counting.hpp). Scalar "
+       "time: best of a few runs in this process over a reference, **not deterministic** (machine and load; "
+       "also in cost.json, not in results.json).\n\n| kernel | N | flops/update | libm calls/update | scalar "
+       "ns/update | ns/sample |\n|---|---|---|---|---|---|\n";
+  for (int k : m.kernels) {
+    const double ns =
+        k < int(ctx.timing.scalar_ns_per_update.size()) ? ctx.timing.scalar_ns_per_update[k] : 0.0;
+    o += "| " + name(k) + " | " + std::to_string(table[k].info->samples) + " | " +
+         std::to_string(table[k].census.flops) + " | " + std::to_string(table[k].census.transcendentals) +
+         " | " + (ns > 0 ? f("%.0f", ns) : "–") + " | " +
+         (ns > 0 ? f("%.0f", ns / table[k].info->samples) : "–") + " |\n";
+  }
+  o += "\nThis run took " + f("%.1f", ctx.timing.matrix_seconds) + " s for the matrix (of which " +
+       f("%.1f", ctx.timing.reference_seconds) + " s generating references).\n";
+
+  o += "\n## Plots\n\n";
+  if (ctx.plots.empty())
+    o += "None: " + ctx.plot_note + "\n";
+  for (const std::string& p : ctx.plots)
+    o += "![" + p + "](" + p + ")\n\n";
+  return o;
+}
+
+}  // namespace strapbench::validate
