@@ -77,13 +77,29 @@ TEST_F(Cli, BadInputStopsWithFileLineAndNonZeroExit) {
   }
 }
 
-TEST_F(Cli, KernelsListsTheCatalogueAndSuiteChecksItsOptions) {
+TEST_F(Cli, KernelsListsTheCatalogueAndReportChecksItsOptions) {
   const Result k = run("kernels --names");
   ASSERT_EQ(k.code, 0);
   EXPECT_EQ(k.out.rfind("seed\n", 0), 0u);
-  const Result d = run("suite --rate 5");
-  EXPECT_EQ(d.code, 2);
-  EXPECT_NE(d.err.find("--rate: must be within"), std::string::npos);
+  // Each bad option of `report` is named, exits 2, and leaves no report behind.
+  const struct {
+    std::string args, message;
+  } bad[] = {{"report", "missing option --out"},
+             {"report --out " + path("r") + " --quick --full", "--quick and --full"},
+             {"report --out " + path("r") + " --kernels seed,nosuch", "unknown kernel 'nosuch'"},
+             {"report --out " + path("r") + " --rate 5", "unknown option --rate"}};
+  for (const auto& c : bad) {
+    const Result d = run(c.args);
+    EXPECT_EQ(d.code, 2) << c.args;
+    EXPECT_NE(d.err.find(c.message), std::string::npos) << c.args << ": " << d.err;
+    EXPECT_FALSE(fs::exists(path("r") + "/results.json")) << c.args;
+  }
+  std::FILE* f = std::fopen(path("file").c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fclose(f);
+  const Result nd = run("report --quick --out " + path("file"));
+  EXPECT_EQ(nd.code, 2);
+  EXPECT_NE(nd.err.find("is not a directory"), std::string::npos) << nd.err;
   const Result u = run("nosuchcommand");
   EXPECT_EQ(u.code, 2);
   EXPECT_NE(u.err.find("unknown command"), std::string::npos);

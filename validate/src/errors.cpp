@@ -42,7 +42,7 @@ NavErrors nav_error(const TruthEpoch& t, const NavState<double>& est) {
   const double north = (est.lat - t.lat) * t.m_per_rad_north;
   const double east = dlon * t.m_per_rad_east;
   const Vec3<double> dv = est.v_n - t.v_n;
-  return {angle, psi_d, std::sqrt(norm2(dv)), std::hypot(north, east), std::abs(est.h - t.h)};
+  return {angle, std::sqrt(norm2(dv)), std::hypot(north, east), std::abs(est.h - t.h), psi_d};
 }
 
 NavErrors nav_error(const io::NavRecord& truth, const NavState<double>& est) {

@@ -1,11 +1,17 @@
 // report.md: the matrix and its analysis for people. Every number comes from the same structures as
 // results.json; the timing section is the only part that changes between two runs.
+// GCC 12 warns -Wrestrict inside std::string concatenation at -O2 (a false positive: GCC PR 105329); the
+// pragma comes first so that it covers <string>, where the warning is reported.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "strapbench/validate/kernel_table.hpp"
 #include "strapbench/validate/report_files.hpp"
@@ -189,11 +195,26 @@ std::string report_markdown(const MatrixResults& m, const Analysis& a, const Rep
        std::to_string(applicable_ok) + " within " + f("%.0f", 100 * kClosedFormTolerance) + "%.\n\n";
   o += "| kernel | case | IMU rate [Hz] | ΩT | form | theory [rad/s] | measured [rad/s] | ratio "
        "|\n|---|---|---|---|---|---|---|---|\n";
-  for (const ClosedFormRow& r : a.closed_forms)
-    if (r.limit.empty())
-      o += "| " + name(r.kernel) + " | " + m.spec.cases[r.case_index].id + " | " + hz(r.imu_rate) + " | " +
-           f("%.3f", r.omega_T) + " | " + r.form + " | " + f("%.4e", r.theory_radps) + " | " +
-           f("%.4e", r.measured_radps) + " | " + f("%.4f", r.ratio) + (r.flagged ? " ⚑" : "") + " |\n";
+  // Kernels sharing a coning policy give the same numbers: one row each, naming how many share it.
+  std::map<std::tuple<int, double, double>, std::pair<const ClosedFormRow*, int>> distinct;
+  std::vector<std::tuple<int, double, double>> order_seen;
+  for (const ClosedFormRow& r : a.closed_forms) {
+    if (!r.limit.empty())
+      continue;
+    const auto key = std::make_tuple(r.case_index, r.imu_rate, r.measured_radps);
+    auto [it, added] = distinct.try_emplace(key, &r, 0);
+    ++it->second.second;
+    if (added)
+      order_seen.push_back(key);
+  }
+  for (const auto& key : order_seen) {
+    const auto& [r, n] = distinct[key];
+    o += "| " + name(r->kernel) + (n > 1 ? " (+" + std::to_string(n - 1) + " alike)" : std::string()) +
+         " | " + m.spec.cases[r->case_index].id + " | " + hz(r->imu_rate) + " | " + f("%.3f", r->omega_T) +
+         " | " + r->form + " | " + f("%.4e", r->theory_radps) + " | " + f("%.4e", r->measured_radps) + " | " +
+         f("%.4f", r->ratio) + (r->flagged ? " ⚑ " + r->note.substr(0, r->note.find(':')) : std::string()) +
+         " |\n";
+  }
   o += "\nThe other comparisons flagged beyond " + f("%.0f", 100 * kClosedFormTolerance) +
        "%, by reason (each row in closed_forms.csv):\n\n";
   if (flagged_by_reason.empty())

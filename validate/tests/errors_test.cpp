@@ -39,6 +39,21 @@ TEST(NavError, EachMetricSeesItsOwnOffset) {
   EXPECT_NEAR(e.att_rad, 1e-6, 1e-12);
 }
 
+TEST(NavError, HeadingIsTheDownComponentOfTheAttitudeError) {
+  const io::NavRecord t = truth();
+  NavState<double> s = io::to_state(t);
+  // 2 µrad about NED down (a heading error), then 3 µrad about NED north (a tilt): heading sees only the
+  // first.
+  s.q_bn = quat_from_rotvec(Vec3<double>{3e-6, 0.0, 0.0}) * quat_from_rotvec(Vec3<double>{0.0, 0.0, 2e-6}) *
+           s.q_bn;
+  const NavErrors e = nav_error(t, s);
+  EXPECT_NEAR(e.heading_rad, 2e-6, 1e-11);
+  EXPECT_NEAR(e.att_rad, std::hypot(2e-6, 3e-6), 1e-11);
+  NavState<double> tilt = io::to_state(t);
+  tilt.q_bn = quat_from_rotvec(Vec3<double>{0.0, 4e-6, 0.0}) * tilt.q_bn;
+  EXPECT_LT(nav_error(t, tilt).heading_rad, 1e-15);
+}
+
 TEST(NavError, AbsorbKeepsTheWorstOfEach) {
   NavErrors a{1, 5, 2, 0}, b{3, 1, 2, 7};
   a.absorb(b);

@@ -16,10 +16,10 @@ namespace strapbench::validate {
 
 struct NavErrors {
   double att_rad = 0;      ///< rotation angle between estimated and true attitude [rad]
-  double heading_rad = 0;  ///< |ψ_D|: the down (azimuth) component of the attitude error in NED [rad]
   double vel_mps = 0;      ///< |v_est − v_true| [m/s]
   double horiz_m = 0;      ///< horizontal position error [m]
   double vert_m = 0;       ///< |h_est − h_true| [m]
+  double heading_rad = 0;  ///< |ψ_D|: the down (azimuth) component of the attitude error in NED [rad]
 
   /// Element-wise maximum.
   void absorb(const NavErrors& e);
