@@ -2,8 +2,9 @@
 # Installs what strapbench needs to build and test, from Debian's packages; does nothing when all is there.
 set -euo pipefail
 # libbenchmark-tools and python3-scipy: Google Benchmark's compare.py, which a test runs on the bench's JSON.
+# python3-numpy, python3-matplotlib: validate/plot_report.py, the report's plots (for Debian's /usr/bin/python3).
 packages=(cmake ninja-build g++ libeigen3-dev libxsimd-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libbenchmark-tools python3-scipy)
+          libbenchmark-tools python3-scipy python3-numpy python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -22,12 +22,16 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // The closed forms and declared orders are for coning in inertial space; the reference cones on the rotating
-// Earth, and cross terms of ω_ie with the cone rates, outside every closed form, show once the coning drift
-// itself is below ~1e-13 rad per update (they depend on latitude: moving coning-3e-4rad-20Hz from 45° to 0°
-// moved quat4's ratio to the closed form at 400 Hz from 3.94 to 2.69, the ρ_4 term being latitude-free).
+// Earth. Once the coning drift itself is below ~1e-13 rad per update, terms outside every closed form show:
+// they depend on latitude (moving coning-3e-4rad-20Hz from 45° to 0° moved quat4's ratio at 400 Hz from 3.94
+// to 2.69, the ρ_4 term being latitude-free) and on the run length (5.0 over 1 s, 1.09 over 5 s); cross terms
+// of ω_ie with the cone rates are the likely source. Not modelled here.
 constexpr const char* kEarthNote =
-    "Earth-rate cross terms: below ~1e-13 rad per update the coning drift shows the cross terms of the Earth "
-    "rate with the cone rates, outside the inertial-space closed form (latitude-dependent)";
+    "Earth-rate cross terms: below ~1e-13 rad per update the coning drift shows terms outside the "
+    "inertial-space "
+    "closed form, which depend on latitude and run length (likely cross terms of the Earth rate with the "
+    "cone "
+    "rates; not modelled)";
 
 std::string fmt(const char* f, double a, double b = 0) {
   char buf[160];

@@ -71,7 +71,7 @@ MatrixSpec matrix_spec(const std::string& preset) {
     s.rates = {100, 200, 400, 800, 1600, 3200};
     s.nav_rates = {100, 200, 400, 800};
   } else if (preset == "full") {
-    s.cases = cases(3.0, true);
+    s.cases = cases(2.0, true);
     s.rates = {100, 200, 400, 800, 1600, 3200, 6400, 12800};
     s.nav_rates = {100, 200, 400, 800, 1600};
   } else {
