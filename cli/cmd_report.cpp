@@ -49,7 +49,7 @@ constexpr const char* kHelp =
     "  DIR/results.json (deterministic), DIR/runs.csv, orders.csv, closed_forms.csv, DIR/cost.json "
     "(timings)\n"
     "  and DIR/plot_*.png (validate/plot_report.py with /usr/bin/python3 and matplotlib).\n"
-    "  --quick: a small matrix (about 30 s); default: about 3 min on 2 cores; --full: everything (longer).\n";
+    "  --quick: a small matrix (seconds); default: about 1.5 min on 2 cores; --full: about 8 min.\n";
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
