@@ -75,27 +75,35 @@ std::string report_markdown(const MatrixResults& m, const Analysis& a, const Rep
     o += "| " + c.id + " | " + c.motion + " | " + (c.params.empty() ? "defaults" : c.params) + " | " +
          f("%g", c.duration) + " | " + f("%g", c.t0) + " | " + c.what + " |\n";
 
-  // Headline: per case, seed against the best kernel at the lowest rate, and the recommendations.
-  const double r0 = m.spec.rates.front();
-  o += "\n## Headline: the seed against the best kernel at " + hz(r0) + " Hz IMU rate\n\n";
-  o += "| case | seed att [rad] | seed vel [m/s] | best att [rad] (kernel) | best vel [m/s] (kernel) "
-       "|\n|---|---|---|---|---|\n";
-  for (std::size_t c = 0; c < m.spec.cases.size(); ++c) {
-    const RunResult* seed = find_run(m, int(c), m.kernels.front(), r0);
-    const RunResult *ba = nullptr, *bv = nullptr;
-    for (const RunResult& r : m.runs) {
-      if (r.case_index != int(c) || r.imu_rate != r0)
+  // Headline: per case, the seed against the best kernel, at equal IMU rate and at equal update rate.
+  for (int view = 0; view < 2; ++view) {
+    const double r0 = view == 0 ? m.spec.rates.front() : m.spec.nav_rates.front();
+    o += view == 0 ? "\n## Headline: the seed against the best kernel at " + hz(r0) + " Hz IMU rate\n\n"
+                   : "\n## Headline: the seed against the best kernel at " + hz(r0) +
+                         " Hz update rate (an N-sample kernel on N × " + hz(r0) + " Hz samples)\n\n";
+    o += "| case | seed att [rad] | seed vel [m/s] | best att [rad] (kernel) | best vel [m/s] (kernel) |\n"
+         "|---|---|---|---|---|\n";
+    for (std::size_t c = 0; c < m.spec.cases.size(); ++c) {
+      const RunResult* seed = find_run(m, int(c), m.kernels.front(), r0);
+      const RunResult *ba = nullptr, *bv = nullptr;
+      for (const RunResult& r : m.runs) {
+        if (r.case_index != int(c) || (view == 0 ? r.imu_rate : r.nav_rate) != r0)
+          continue;
+        if (!ba || r.nav.att_rad.max < ba->nav.att_rad.max)
+          ba = &r;
+        if (!bv || r.nav.vel_mps.max < bv->nav.vel_mps.max)
+          bv = &r;
+      }
+      if (!seed || !ba || !bv)
         continue;
-      if (!ba || r.nav.att_rad.max < ba->nav.att_rad.max)
-        ba = &r;
-      if (!bv || r.nav.vel_mps.max < bv->nav.vel_mps.max)
-        bv = &r;
+      const RunResult* rs[] = {ba, bv};
+      std::string at[2];
+      for (int i = 0; i < 2; ++i)
+        at[i] = name(rs[i]->kernel) + (view == 1 ? " @ " + hz(rs[i]->imu_rate) + " Hz" : std::string());
+      o += "| " + m.spec.cases[c].id + " | " + e1(seed->nav.att_rad.max) + " | " + e1(seed->nav.vel_mps.max) +
+           " | " + e1(ba->nav.att_rad.max) + " (" + at[0] + ") | " + e1(bv->nav.vel_mps.max) + " (" + at[1] +
+           ") |\n";
     }
-    if (!seed || !ba || !bv)
-      continue;
-    o += "| " + m.spec.cases[c].id + " | " + e1(seed->nav.att_rad.max) + " | " + e1(seed->nav.vel_mps.max) +
-         " | " + e1(ba->nav.att_rad.max) + " (" + name(ba->kernel) + ") | " + e1(bv->nav.vel_mps.max) + " (" +
-         name(bv->kernel) + ") |\n";
   }
 
   o +=
