@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs strapbench's main job: the accuracy report (`strapbench report`, default matrix,
-# about 1.5 min on a 2-core machine) into report/, then prints its headline tables and where the plots are.
+# 42–83 s on the 2-core development machine, plus the plots) into report/, then prints its headline tables and where the plots are.
 # Arguments go to `strapbench report` (e.g. --quick, --full).
 set -euo pipefail
 cd "$(dirname "$0")/.."
