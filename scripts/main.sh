@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs strapbench's main job: the accuracy report (`strapbench report`, default matrix,
-# 42–83 s on the 2-core development machine, plus the plots) into report/, then prints its headline tables and where the plots are.
+# 42–83 s on the 2-core development machine, plus the plots) into report/, then prints its headline tables
+# and where the plots are.
 # Arguments go to `strapbench report` (e.g. --quick, --full).
 set -euo pipefail
 cd "$(dirname "$0")/.."
