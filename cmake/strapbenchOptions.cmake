@@ -4,7 +4,7 @@
 add_library(strapbench_options INTERFACE)
 # GCC 12 reports its own AVX-512 intrinsics (_mm512_undefined_pd) as uninitialized once inlined: silenced.
 target_compile_options(strapbench_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-psabi -Wno-uninitialized
-                                                    -Wno-maybe-uninitialized)
+                                                    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 # The floating-point rule for every own target, whether or not it links strapbench::kernels (which carries
 # it to consumers).
 target_compile_options(strapbench_options INTERFACE -ffp-contract=off
