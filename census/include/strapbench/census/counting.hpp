@@ -79,6 +79,8 @@ class Counted {
     return ++g_ops.fma, Counted(std::fma(a.v, b.v, c.v));
   }
   friend Counted mul_add(Counted a, Counted b, Counted c) { return fma(a, b, c); }
+  friend Counted mul_sub(Counted a, Counted b, Counted c) { return fma(a, b, -c); }
+  friend Counted neg_mul_add(Counted a, Counted b, Counted c) { return fma(-a, b, c); }
   friend Counted sin(Counted a) { return ++g_ops.sin, Counted(std::sin(a.v)); }
   friend Counted cos(Counted a) { return ++g_ops.cos, Counted(std::cos(a.v)); }
   // The kernels' own polynomial sin_cos, so that its arithmetic is counted in the flops like the rest;

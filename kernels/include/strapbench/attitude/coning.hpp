@@ -13,7 +13,7 @@ namespace strapbench::coning {
 /// Classical coning drift α²Ω(Ωh)⁴/60: fourth order in the sample interval h.
 template <class T>
 inline Vec3<T> one_plus_previous(const Vec3<T>& dtheta_prev, const Vec3<T>& dtheta) {
-  return dtheta + T(1.0 / 12.0) * cross(dtheta_prev, dtheta);
+  return mul_add(T(1.0 / 12.0), cross(dtheta_prev, dtheta), dtheta);
 }
 
 // ---- Coning policies: the body rotation vector ϕ over one navigation update of N samples. ----

@@ -69,7 +69,7 @@ inline Mat3<T> orthonormalized(const Mat3<T>& C) {
   Mat3<T> out;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
-      out.m[r][c] = mul_add(T(1.5), C.m[r][c], -(T(0.5) * E.m[r][c]));
+      out.m[r][c] = mul_sub(T(1.5), C.m[r][c], T(0.5) * E.m[r][c]);
   return out;
 }
 

@@ -31,8 +31,8 @@ namespace strapbench::attitude {
 /// a ⊗ (0, v).
 template <class T>
 inline Quat<T> mul_pure(const Quat<T>& a, const Vec3<T>& v) {
-  return {-mul_add(a.x, v.x, mul_add(a.y, v.y, a.z * v.z)), mul_add(a.w, v.x, mul_add(a.y, v.z, -(a.z * v.y))),
-          mul_add(a.w, v.y, mul_add(a.z, v.x, -(a.x * v.z))), mul_add(a.w, v.z, mul_add(a.x, v.y, -(a.y * v.x)))};
+  return {-mul_add(a.x, v.x, mul_add(a.y, v.y, a.z * v.z)), mul_add(a.w, v.x, mul_sub(a.y, v.z, a.z * v.y)),
+          mul_add(a.w, v.y, mul_sub(a.z, v.x, a.x * v.z)), mul_add(a.w, v.z, mul_sub(a.x, v.y, a.y * v.x))};
 }
 
 /// q_{b(1)}^{b(0)} of the rate Σ c_i τ^i over τ ∈ [0, 1], Taylor series to degree M.

@@ -61,7 +61,7 @@ struct Radii {
 /// w² = 1 − e² sin²φ, the denominator of both radii: R_N = a / w, R_M = a (1 − e²) / w³.
 template <class T>
 inline T w2_from_sin(const T& sin_lat) {
-  return T(1.0) - T(kE2) * sin_lat * sin_lat;
+  return mul_add(T(-kE2) * sin_lat, sin_lat, T(1.0));
 }
 template <class T>
 inline Radii<T> radii_from_sin(const T& sin_lat) {
@@ -84,11 +84,12 @@ inline Radii<T> radii(const T& lat) {
 template <class T>
 inline T gravity_from_sin(const T& sin_lat, const T& h) {
   const T s2 = sin_lat * sin_lat;
-  const T series =
-      T(kGamma1) +
-      s2 * (T(kGamma2) + s2 * (T(kGamma3) + s2 * (T(kGamma4) + s2 * (T(kGamma5) + s2 * T(kGamma6)))));
-  const T gamma_0 = T(kGammaE) + T(kGammaE) * (s2 * series);
-  return gamma_0 + gamma_0 * (h * (T(kGammaH1) + T(kGammaH2) * s2 + T(kGammaH3) * h));
+  // Horner's rule, fused (the build does not contract).
+  const T series = mul_add(
+      s2, mul_add(s2, mul_add(s2, mul_add(s2, mul_add(s2, T(kGamma6), T(kGamma5)), T(kGamma4)), T(kGamma3)), T(kGamma2)),
+      T(kGamma1));
+  const T gamma_0 = mul_add(T(kGammaE), s2 * series, T(kGammaE));
+  return mul_add(gamma_0, h * mul_add(T(kGammaH3), h, mul_add(T(kGammaH2), s2, T(kGammaH1))), gamma_0);
 }
 template <class T>
 inline T gravity(const T& lat, const T& h) {

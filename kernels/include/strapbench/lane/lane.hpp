@@ -94,6 +94,53 @@ inline xsimd::batch<double, A> mul_add(const xsimd::batch<double, A>& a, const x
     return xsimd::batch<double, A>::load_aligned(va);
   }
 }
+/// a·b − c and c − a·b, rounded once: mul_add(a, b, −c) and mul_add(−a, b, c) without the negation, which
+/// xsimd spells 0 − x for AVX-512 (one subtraction more, and +0 where the scalar −0.0 is −0).
+inline double mul_sub(double a, double b, double c) {
+  return std::fma(a, b, -c);
+}
+inline double neg_mul_add(double a, double b, double c) {
+  return std::fma(-a, b, c);
+}
+template <class A>
+inline xsimd::batch<double, A> mul_sub(const xsimd::batch<double, A>& a, const xsimd::batch<double, A>& b,
+                                       const xsimd::batch<double, A>& c) {
+#if XSIMD_WITH_AVX512F
+  if constexpr (std::is_base_of_v<xsimd::avx512f, A>) {
+    return _mm512_fmsub_pd(a, b, c);
+  } else
+#endif
+  if constexpr (kHasHardwareFma<A>) {
+    return xsimd::fms(a, b, c);
+  } else {
+    return mul_add(a, b, -c);  // the software path; −c is exact there (SSE negates by the sign bit)
+  }
+}
+template <class A>
+inline xsimd::batch<double, A> neg_mul_add(const xsimd::batch<double, A>& a, const xsimd::batch<double, A>& b,
+                                           const xsimd::batch<double, A>& c) {
+#if XSIMD_WITH_AVX512F
+  if constexpr (std::is_base_of_v<xsimd::avx512f, A>) {
+    return _mm512_fnmadd_pd(a, b, c);
+  } else
+#endif
+  if constexpr (kHasHardwareFma<A>) {
+    return xsimd::fnma(a, b, c);
+  } else {
+    return mul_add(-a, b, c);
+  }
+}
+template <class T>
+  requires(!std::is_same_v<T, double>)
+inline T mul_sub(const T& a, const T& b, const T& c) {
+  return a * b - c;
+}
+template <class T>
+  requires(!std::is_same_v<T, double>)
+inline T neg_mul_add(const T& a, const T& b, const T& c) {
+  return c - a * b;
+}
+
 /// Any other arithmetic type (the reference generator's long double and its Taylor jets): a·b + c as written,
 /// in the type's own precision. x87 long double has no fused operation, and the generator's extra
 /// rounding, ~1e-19 relative, lies far below the double results it produces.

@@ -20,10 +20,10 @@ struct Quat {
 template <class T>
 inline Quat<T> operator*(const Quat<T>& a, const Quat<T>& b) {
   // Each component one product and three fused multiply-adds (the build does not contract).
-  return {mul_add(a.w, b.w, -mul_add(a.x, b.x, mul_add(a.y, b.y, a.z * b.z))),
-          mul_add(a.w, b.x, mul_add(a.x, b.w, mul_add(a.y, b.z, -(a.z * b.y)))),
-          mul_add(a.w, b.y, mul_add(a.y, b.w, mul_add(a.z, b.x, -(a.x * b.z)))),
-          mul_add(a.w, b.z, mul_add(a.z, b.w, mul_add(a.x, b.y, -(a.y * b.x))))};
+  return {mul_sub(a.w, b.w, mul_add(a.x, b.x, mul_add(a.y, b.y, a.z * b.z))),
+          mul_add(a.w, b.x, mul_add(a.x, b.w, mul_sub(a.y, b.z, a.z * b.y))),
+          mul_add(a.w, b.y, mul_add(a.y, b.w, mul_sub(a.z, b.x, a.x * b.z))),
+          mul_add(a.w, b.z, mul_add(a.z, b.w, mul_sub(a.x, b.y, a.y * b.x)))};
 }
 template <class T>
 inline Quat<T> conj(const Quat<T>& q) {

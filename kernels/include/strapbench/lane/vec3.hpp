@@ -60,7 +60,7 @@ inline T dot(const Vec3<T>& a, const Vec3<T>& b) {
 }
 template <class T>
 inline Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
-  return {mul_add(a.y, b.z, -(a.z * b.y)), mul_add(a.z, b.x, -(a.x * b.z)), mul_add(a.x, b.y, -(a.y * b.x))};
+  return {mul_sub(a.y, b.z, a.z * b.y), mul_sub(a.z, b.x, a.x * b.z), mul_sub(a.x, b.y, a.y * b.x)};
 }
 /// s·a + b per component, each rounded once.
 template <class T>

@@ -9,11 +9,11 @@ namespace strapbench {
 
 template <class T>
 inline T extrapolate_mid(const T& x_prev, const T& x, const T& ratio) {
-  return x + (x - x_prev) * ratio;
+  return mul_add(x - x_prev, ratio, x);
 }
 template <class T>
 inline Vec3<T> extrapolate_mid(const Vec3<T>& x_prev, const Vec3<T>& x, const T& ratio) {
-  return x + (x - x_prev) * ratio;
+  return mul_add(ratio, x - x_prev, x);
 }
 
 }  // namespace strapbench

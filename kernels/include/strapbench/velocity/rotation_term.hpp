@@ -33,7 +33,7 @@ struct Exact {
                              x2 * (T(1.0 / 5040.0) + x2 * (T(-1.0 / 362880.0) + x2 * T(1.0 / 39916800.0))));
     const T b2 = select(small, series, (T(1.0) - sinc) / x2_safe);
     const Vec3<T> c = cross(dtheta, dvel);
-    return cosc * c + b2 * cross(dtheta, c);
+    return mul_add(cosc, c, b2 * cross(dtheta, c));
   }
 };
 

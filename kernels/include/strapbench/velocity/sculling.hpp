@@ -17,9 +17,9 @@ namespace strapbench::sculling {
 template <class T>
 inline Vec3<T> one_plus_previous(const Vec3<T>& dtheta_prev, const Vec3<T>& dvel_prev, const Vec3<T>& dtheta,
                                  const Vec3<T>& dvel) {
-  const Vec3<T> rotation = T(0.5) * cross(dtheta, dvel);
-  const Vec3<T> scul = T(1.0 / 12.0) * (cross(dtheta_prev, dvel) + cross(dvel_prev, dtheta));
-  return dvel + rotation + scul;
+  // dvel + ½ Δθ×Δv + (1/12)(Δθ_{k−1}×Δv + Δv_{k−1}×Δθ), the two scaled terms fused in.
+  const Vec3<T> scul = cross(dtheta_prev, dvel) + cross(dvel_prev, dtheta);
+  return mul_add(T(0.5), cross(dtheta, dvel), mul_add(T(1.0 / 12.0), scul, dvel));
 }
 
 }  // namespace strapbench::sculling
