@@ -89,7 +89,8 @@ std::vector<Case> make_cases(std::map<std::string, std::string>& lines) {
         for (double x : {r.t, r.dtheta.x, r.dtheta.y, r.dtheta.z, r.dvel.x, r.dvel.y, r.dvel.z})
           h.add(x);
       for (const io::NavRecord& r : data.truth)
-        for (double x : {r.t, r.lat_deg, r.lon_deg, r.h, r.v_N, r.v_E, r.v_D, r.roll_deg, r.pitch_deg, r.yaw_deg})
+        for (double x :
+             {r.t, r.lat_deg, r.lon_deg, r.h, r.v_N, r.v_E, r.v_D, r.roll_deg, r.pitch_deg, r.yaw_deg})
           h.add(x);
       lines["reference " + c.name] = h.hex();
       cases.push_back(std::move(c));
@@ -108,7 +109,8 @@ int hash_kernel(const std::vector<Case>& cases, std::map<std::string, std::strin
   for (const Case& c : cases) {
     NavState<double> s = io::to_state(c.initial);
     Hash h;
-    const std::size_t used = mechanize<K>(s, c.samples, [&](std::size_t, const NavState<double>& st) { h.add(st); });
+    const std::size_t used =
+        mechanize<K>(s, c.samples, [&](std::size_t, const NavState<double>& st) { h.add(st); });
     lines[std::string("kernel ") + std::string(K::kInfo.name) + " " + c.name] = h.hex();
     finals.push_back(s);
     epochs = std::min(epochs, used / N);
@@ -137,14 +139,16 @@ int hash_kernel(const std::vector<Case>& cases, std::map<std::string, std::strin
     for (std::size_t i = 0; i < n; ++i) {
       const std::vector<double> vb = fields(b.state(i)), vs = fields(finals[i % cases.size()]);
       std::size_t f = 0;
-      while (f < vb.size() && (std::memcmp(&vb[f], &vs[f], sizeof(double)) == 0 || (vb[f] != vb[f] && vs[f] != vs[f])))
+      while (f < vb.size() &&
+             (std::memcmp(&vb[f], &vs[f], sizeof(double)) == 0 || (vb[f] != vb[f] && vs[f] != vs[f])))
         ++f;
       if (f < vb.size()) {
-        std::fprintf(stderr,
-                     "golden: %.*s, %s, vehicle %zu (%s): batch state differs from the scalar driver's, first in "
-                     "field %zu: %.17g vs %.17g\n",
-                     int(K::kInfo.name.size()), K::kInfo.name.data(), m.name, i, cases[i % cases.size()].name.c_str(),
-                     f, vb[f], vs[f]);
+        std::fprintf(
+            stderr,
+            "golden: %.*s, %s, vehicle %zu (%s): batch state differs from the scalar driver's, first in "
+            "field %zu: %.17g vs %.17g\n",
+            int(K::kInfo.name.size()), K::kInfo.name.data(), m.name, i, cases[i % cases.size()].name.c_str(),
+            f, vb[f], vs[f]);
         ++differ;
       }
     }
@@ -175,7 +179,8 @@ void write_golden(const std::string& path, const std::map<std::string, std::stri
     std::ofstream f(tmp);
     f << "# strapbench golden hashes (FNV-1a 64 of the doubles' bytes): the reference increments and truth,\n"
          "# and every kernel's whole state at every epoch (scalar driver). Every build must reproduce them.\n"
-         "# Regenerate, in the commit that changes results on purpose: strapbench_golden --update <this file>\n";
+         "# Regenerate, in the commit that changes results on purpose: strapbench_golden --update <this "
+         "file>\n";
     for (const auto& [what, hash] : lines)
       f << what << ' ' << hash << '\n';
     if (!f)
@@ -202,7 +207,8 @@ int run(int argc, char** argv) {
               cases.size(), Catalogue::size, kLanes<Batch>);
   if (mode == "--update") {
     if (differ)
-      return std::fprintf(stderr, "golden: not updated: the batch engine differs from the scalar driver\n"), 1;
+      return std::fprintf(stderr, "golden: not updated: the batch engine differs from the scalar driver\n"),
+             1;
     write_golden(path, lines);
     std::printf("golden: wrote %s\n", path.c_str());
     return 0;
@@ -233,7 +239,8 @@ int run(int argc, char** argv) {
       ++mismatches;
     }
   std::printf("golden: %zu of %zu hashes equal %s; %d batch runs differ from the scalar\n",
-              lines.size() - std::min<std::size_t>(lines.size(), mismatches), lines.size(), path.c_str(), differ);
+              lines.size() - std::min<std::size_t>(lines.size(), mismatches), lines.size(), path.c_str(),
+              differ);
   return mismatches || differ ? 1 : 0;
 }
 

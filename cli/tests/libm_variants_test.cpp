@@ -43,7 +43,8 @@ TEST_F(Cli, ReferenceAgreesAcrossLibmVariantsWithinOneInAQuadrillion) {
                             path(std::string(motion) + "_b") + " >/dev/null 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << motion;
 
-    auto load = [&](const std::string& side, std::vector<io::ImuRecord>& imu, std::vector<io::NavRecord>& truth) {
+    auto load = [&](const std::string& side, std::vector<io::ImuRecord>& imu,
+                    std::vector<io::NavRecord>& truth) {
       const std::string dir = path(std::string(motion) + "_" + side);
       truth = io::read_nav_file(dir + "/truth.txt");
       imu = io::read_imu_file(dir + "/imu.txt", {.t0 = truth.front().t});
@@ -85,8 +86,14 @@ TEST_F(Cli, ReferenceAgreesAcrossLibmVariantsWithinOneInAQuadrillion) {
       att.b.push_back({p.roll_deg + std::remainder(q.roll_deg - p.roll_deg, 360.0),
                        p.pitch_deg + std::remainder(q.pitch_deg - p.pitch_deg, 360.0),
                        p.yaw_deg + std::remainder(q.yaw_deg - p.yaw_deg, 360.0)});
-      for (auto [x, y] : {std::pair{p.lat_deg, q.lat_deg}, {p.lon_deg, q.lon_deg}, {p.h, q.h}, {p.v_N, q.v_N},
-                          {p.v_E, q.v_E}, {p.v_D, q.v_D}, {p.roll_deg, q.roll_deg}, {p.pitch_deg, q.pitch_deg},
+      for (auto [x, y] : {std::pair{p.lat_deg, q.lat_deg},
+                          {p.lon_deg, q.lon_deg},
+                          {p.h, q.h},
+                          {p.v_N, q.v_N},
+                          {p.v_E, q.v_E},
+                          {p.v_D, q.v_D},
+                          {p.roll_deg, q.roll_deg},
+                          {p.pitch_deg, q.pitch_deg},
                           {p.yaw_deg, q.yaw_deg}})
         count(x, y);
       EXPECT_EQ(p.t, q.t);

@@ -173,14 +173,19 @@ TEST(Atan2, WithinTwoUlpsOfLongDoubleInEveryQuadrant) {
   for (int i = 0; i < 400000; ++i) {
     const double a = angle(rng), r = std::pow(10.0, logr(rng));
     const double y = r * std::sin(a), x = r * std::cos(a);
-    worst = std::max(worst, ulps(atan2_lanes(y, x), std::atan2(static_cast<long double>(y),
-                                                                static_cast<long double>(x))));
+    worst = std::max(
+        worst, ulps(atan2_lanes(y, x), std::atan2(static_cast<long double>(y), static_cast<long double>(x))));
   }
   for (double eps : {1e-300, 1e-17, 1e-9, 1e-3}) {
-    for (auto [y, x] : {std::pair{eps, 1.0}, {1.0, eps}, {-eps, -1.0}, {1.0 + eps, 1.0}, {1.0, -1.0 - eps},
-                        {-0.4375 - eps, 1.0}, {0.6875 + eps, -1.0}})
-      worst = std::max(worst, ulps(atan2_lanes(y, x), std::atan2(static_cast<long double>(y),
-                                                                  static_cast<long double>(x))));
+    for (auto [y, x] : {std::pair{eps, 1.0},
+                        {1.0, eps},
+                        {-eps, -1.0},
+                        {1.0 + eps, 1.0},
+                        {1.0, -1.0 - eps},
+                        {-0.4375 - eps, 1.0},
+                        {0.6875 + eps, -1.0}})
+      worst = std::max(worst, ulps(atan2_lanes(y, x),
+                                   std::atan2(static_cast<long double>(y), static_cast<long double>(x))));
   }
   std::printf("[ measured ] atan2_lanes: %.3f ulp at most\n", worst);
   EXPECT_LE(worst, 2.0);

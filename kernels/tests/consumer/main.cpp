@@ -87,7 +87,8 @@ int check() {
     auto b = batch;
     b.for_each_field([&](Batch& v) { got.push_back(lane_get(v, i)); });
     for (std::size_t f = 0; f < want.size(); ++f)
-      if (std::memcmp(&want[f], &got[f], sizeof(double)) != 0 && !(std::isnan(want[f]) && std::isnan(got[f]))) {
+      if (std::memcmp(&want[f], &got[f], sizeof(double)) != 0 &&
+          !(std::isnan(want[f]) && std::isnan(got[f]))) {
         ++differ;
         if (differ == 1)
           std::printf("%.*s: lane %zu field %zu differs from the scalar step: %.17g vs %.17g\n",

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "strapbench/lane/quat.hpp"
 #include "strapbench/lane/atan2.hpp"
+#include "strapbench/lane/quat.hpp"
 #include "strapbench/lane/trig.hpp"
 
 namespace strapbench {

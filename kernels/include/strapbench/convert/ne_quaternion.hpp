@@ -11,8 +11,8 @@
 #include <numbers>
 #include <utility>
 
-#include "strapbench/lane/quat.hpp"
 #include "strapbench/lane/atan2.hpp"
+#include "strapbench/lane/quat.hpp"
 #include "strapbench/lane/trig.hpp"
 
 namespace strapbench {

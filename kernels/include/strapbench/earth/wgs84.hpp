@@ -86,7 +86,9 @@ inline T gravity_from_sin(const T& sin_lat, const T& h) {
   const T s2 = sin_lat * sin_lat;
   // Horner's rule, fused (the build does not contract).
   const T series = mul_add(
-      s2, mul_add(s2, mul_add(s2, mul_add(s2, mul_add(s2, T(kGamma6), T(kGamma5)), T(kGamma4)), T(kGamma3)), T(kGamma2)),
+      s2,
+      mul_add(s2, mul_add(s2, mul_add(s2, mul_add(s2, T(kGamma6), T(kGamma5)), T(kGamma4)), T(kGamma3)),
+              T(kGamma2)),
       T(kGamma1));
   const T gamma_0 = mul_add(T(kGammaE), s2 * series, T(kGammaE));
   return mul_add(gamma_0, h * mul_add(T(kGammaH3), h, mul_add(T(kGammaH2), s2, T(kGammaH1))), gamma_0);

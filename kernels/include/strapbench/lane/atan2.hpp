@@ -22,12 +22,11 @@ namespace atan2_detail {
 // fdlibm s_atan.c: atan(1/2) and atan(1), each as hi + lo.
 inline constexpr double kAtanHalfHi = 4.63647609000806093515e-01, kAtanHalfLo = 2.26987774529616870924e-17;
 inline constexpr double kAtanOneHi = 7.85398163397448278999e-01, kAtanOneLo = 3.06161699786838301793e-17;
-inline constexpr double kAT[11] = {3.33333333333329318027e-01,  -1.99999999998764832476e-01,
-                                   1.42857142725034663711e-01,  -1.11111104054623557880e-01,
-                                   9.09088713343650656196e-02,  -7.69187620504482999495e-02,
-                                   6.66107313738753120669e-02,  -5.83357013379057348645e-02,
-                                   4.97687799461593236017e-02,  -3.65315727442169155270e-02,
-                                   1.62858201153657823623e-02};
+inline constexpr double kAT[11] = {
+    3.33333333333329318027e-01,  -1.99999999998764832476e-01, 1.42857142725034663711e-01,
+    -1.11111104054623557880e-01, 9.09088713343650656196e-02,  -7.69187620504482999495e-02,
+    6.66107313738753120669e-02,  -5.83357013379057348645e-02, 4.97687799461593236017e-02,
+    -3.65315727442169155270e-02, 1.62858201153657823623e-02};
 // π/2 and π as hi + lo (fdlibm e_atan2.c's pi_lo; π/2's low part is half of it).
 inline constexpr double kPio2Hi = 1.57079632679489655800e+00, kPio2Lo = 6.12323399573676603587e-17;
 inline constexpr double kPiHi = 3.14159265358979311600e+00, kPiLo = 1.2246467991473531772e-16;
@@ -51,9 +50,12 @@ inline T atan2_lanes(const T& y, const T& x) {
   // atan r = r − r (s1 + s2), s1 the even-indexed terms in z = r², s2 the odd ones (fdlibm's split).
   const T z = r * r, w = z * z;
   const T s1 =
-      z * mul_add(w, mul_add(w, mul_add(w, mul_add(w, mul_add(w, T(kAT[10]), T(kAT[8])), T(kAT[6])), T(kAT[4])), T(kAT[2])),
+      z * mul_add(w,
+                  mul_add(w, mul_add(w, mul_add(w, mul_add(w, T(kAT[10]), T(kAT[8])), T(kAT[6])), T(kAT[4])),
+                          T(kAT[2])),
                   T(kAT[0]));
-  const T s2 = w * mul_add(w, mul_add(w, mul_add(w, mul_add(w, T(kAT[9]), T(kAT[7])), T(kAT[5])), T(kAT[3])), T(kAT[1]));
+  const T s2 = w * mul_add(w, mul_add(w, mul_add(w, mul_add(w, T(kAT[9]), T(kAT[7])), T(kAT[5])), T(kAT[3])),
+                           T(kAT[1]));
   const T a = hi - ((r * (s1 + s2) - lo) - r);  // atan t in [0, π/4]
   const T octant = select(swapped, T(kPio2Hi) - (a - T(kPio2Lo)), a);
   const T quadrant = select(x < T(0.0), T(kPiHi) - (octant - T(kPiLo)), octant);
@@ -67,7 +69,8 @@ inline double lane_atan2(double y, double x) {
   return atan2_lanes(y, x);
 }
 template <class A>
-inline xsimd::batch<double, A> lane_atan2(const xsimd::batch<double, A>& y, const xsimd::batch<double, A>& x) {
+inline xsimd::batch<double, A> lane_atan2(const xsimd::batch<double, A>& y,
+                                          const xsimd::batch<double, A>& x) {
   return atan2_lanes(y, x);
 }
 template <class T>

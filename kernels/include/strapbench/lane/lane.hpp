@@ -63,9 +63,9 @@ using xsimd::select;
 ///
 /// The floating-point rule (kernels/README.md): strapbench builds with -ffp-contract=off, so a fused
 /// operation happens only where a kernel asks for it here, and every build (native AVX-512, AVX2, SSE-only;
-/// GCC or Clang; scalar or batch) rounds the same way. Not xsimd::fma alone: xsimd 8's AVX-512 batches inherit
-/// its generic x·y + z, and its SSE batches have no fused form at all; without hardware FMA each lane takes
-/// the software std::fma, slow but exact, so that lanes still equal the scalar step bit for bit.
+/// GCC or Clang; scalar or batch) rounds the same way. Not xsimd::fma alone: xsimd 8's AVX-512 batches
+/// inherit its generic x·y + z, and its SSE batches have no fused form at all; without hardware FMA each lane
+/// takes the software std::fma, slow but exact, so that lanes still equal the scalar step bit for bit.
 inline double mul_add(double a, double b, double c) {
   return std::fma(a, b, c);
 }
@@ -77,9 +77,8 @@ template <class A>
 inline xsimd::batch<double, A> mul_add(const xsimd::batch<double, A>& a, const xsimd::batch<double, A>& b,
                                        const xsimd::batch<double, A>& c) {
 #if XSIMD_WITH_AVX512F
-  if constexpr (std::is_base_of_v<xsimd::avx512f, A>) {
+  if constexpr (std::is_base_of_v<xsimd::avx512f, A>)
     return _mm512_fmadd_pd(a, b, c);
-  } else
 #endif
   if constexpr (kHasHardwareFma<A>) {
     return xsimd::fma(a, b, c);  // xsimd's FMA3 kernel: one vfmadd
@@ -94,6 +93,11 @@ inline xsimd::batch<double, A> mul_add(const xsimd::batch<double, A>& a, const x
     return xsimd::batch<double, A>::load_aligned(va);
   }
 }
+/// The arithmetic types other than double that lane code is instantiated for (long double, the reference's
+/// jets, bench's counting type brings its own overloads).
+template <class T>
+concept OtherArithmetic = !std::is_same_v<T, double>;
+
 /// a·b − c and c − a·b, rounded once: mul_add(a, b, −c) and mul_add(−a, b, c) without the negation, which
 /// xsimd spells 0 − x for AVX-512 (one subtraction more, and +0 where the scalar −0.0 is −0).
 inline double mul_sub(double a, double b, double c) {
@@ -106,9 +110,8 @@ template <class A>
 inline xsimd::batch<double, A> mul_sub(const xsimd::batch<double, A>& a, const xsimd::batch<double, A>& b,
                                        const xsimd::batch<double, A>& c) {
 #if XSIMD_WITH_AVX512F
-  if constexpr (std::is_base_of_v<xsimd::avx512f, A>) {
+  if constexpr (std::is_base_of_v<xsimd::avx512f, A>)
     return _mm512_fmsub_pd(a, b, c);
-  } else
 #endif
   if constexpr (kHasHardwareFma<A>) {
     return xsimd::fms(a, b, c);
@@ -120,9 +123,8 @@ template <class A>
 inline xsimd::batch<double, A> neg_mul_add(const xsimd::batch<double, A>& a, const xsimd::batch<double, A>& b,
                                            const xsimd::batch<double, A>& c) {
 #if XSIMD_WITH_AVX512F
-  if constexpr (std::is_base_of_v<xsimd::avx512f, A>) {
+  if constexpr (std::is_base_of_v<xsimd::avx512f, A>)
     return _mm512_fnmadd_pd(a, b, c);
-  } else
 #endif
   if constexpr (kHasHardwareFma<A>) {
     return xsimd::fnma(a, b, c);
@@ -130,13 +132,11 @@ inline xsimd::batch<double, A> neg_mul_add(const xsimd::batch<double, A>& a, con
     return mul_add(-a, b, c);
   }
 }
-template <class T>
-  requires(!std::is_same_v<T, double>)
+template <OtherArithmetic T>
 inline T mul_sub(const T& a, const T& b, const T& c) {
   return a * b - c;
 }
-template <class T>
-  requires(!std::is_same_v<T, double>)
+template <OtherArithmetic T>
 inline T neg_mul_add(const T& a, const T& b, const T& c) {
   return c - a * b;
 }
@@ -144,8 +144,7 @@ inline T neg_mul_add(const T& a, const T& b, const T& c) {
 /// Any other arithmetic type (the reference generator's long double and its Taylor jets): a·b + c as written,
 /// in the type's own precision. x87 long double has no fused operation, and the generator's extra
 /// rounding, ~1e-19 relative, lies far below the double results it produces.
-template <class T>
-  requires(!std::is_same_v<T, double>)
+template <OtherArithmetic T>
 inline T mul_add(const T& a, const T& b, const T& c) {
   return a * b + c;
 }

@@ -78,7 +78,7 @@ struct Drive {
   Pose<S> pose(const S& t) const {
     S s, ratio;
     progress(t, s, ratio);
-    const auto road_jet = taylor<1>([this](const auto& u) { return road(u); }, s);
+    const auto road_jet = taylor<1>([this](const auto& u) { return this->road(u); }, s);
     const Vec3<S> at{road_jet.x.c[0], road_jet.y.c[0], road_jet.z.c[0]};
     const Vec3<S> tangent{road_jet.x.c[1], road_jet.y.c[1], road_jet.z.c[1]};  // dP/ds
     const S yaw = atan2(tangent.y, tangent.x);

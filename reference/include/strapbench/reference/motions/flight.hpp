@@ -52,7 +52,7 @@ struct Flight {
 
   template <class S>
   Pose<S> pose(const S& t) const {
-    const auto tr = taylor<2>([this](const auto& u) { return track(u); }, t);
+    const auto tr = taylor<2>([this](const auto& u) { return this->track(u); }, t);
     const Vec3<S> v{tr.x.c[1], tr.y.c[1], tr.z.c[1]};
     const Vec3<S> a{tr.x.derivative(2), tr.y.derivative(2), tr.z.derivative(2)};
     const S v_h = sqrt(v.x * v.x + v.y * v.y);
