@@ -24,22 +24,17 @@ Increment<double> sample(std::size_t lane, int k) {
 }
 
 NavState<double> start(std::size_t lane) {
-  return NavState<double>::initial(Quat<double>{0.9, 0.1 * double(lane), -0.3, 0.2}, Vec3<double>{30, -4, 1},
-                                   (10.0 + 7.0 * double(lane)) * 0.0174532925199432957, 0.1 * double(lane),
-                                   50.0 * double(lane));
+  return NavState<double>::initial(
+      normalized(Quat<double>{0.9, 0.1 * double(lane), -0.3, 0.2}), Vec3<double>{30, -4, 1},
+      (10.0 + 7.0 * double(lane)) * 0.0174532925199432957, 0.1 * double(lane), 50.0 * double(lane));
 }
 
 template <class K>
 int check() {
   constexpr int N = K::kSamples;
   std::array<NavState<double>, L> scalar;
-  for (std::size_t i = 0; i < L; ++i) {
+  for (std::size_t i = 0; i < L; ++i)
     scalar[i] = start(i);
-    Quat<double>& q = scalar[i].q_bn;
-    const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-    q = {q.w / n, q.x / n, q.y / n, q.z / n};
-    scalar[i] = NavState<double>::initial(q, scalar[i].v_n, scalar[i].lat, scalar[i].lon, scalar[i].h);
-  }
   // The batch state, lane i = scalar[i], through the field list (the batch engine's own layout rule).
   NavState<Batch> batch;
   {
