@@ -325,15 +325,23 @@ void bm_fork_join(benchmark::State& st, int threads) {
   st.counters["threads"] = threads;
 }
 
+/// Updates per MonteCarloBatch::advance call: what `strapbench montecarlo` runs between two outputs at its
+/// defaults (--every 1 s at --rate 100 Hz). Each call streams every vehicle's navigation and error state
+/// (70 doubles) through memory once, so the call length is part of the workload: at kEpochs (16) updates
+/// per call that traffic alone cost the Monte Carlo ~20% of its rate (montecarlo/README.md).
+constexpr std::size_t kMcUpdatesPerCall = 100;
+
 /// The Monte Carlo workload (issue 15): N vehicles on one shared stream of exact increments, each with its
-/// own draw of a grade's errors applied on the fly (montecarlo/driver.hpp), kEpochs updates per iteration
-/// (the sample counter runs on, so every iteration draws new noise). `grade` empty: the batch engine itself
-/// (VehicleBatch) on the same shared stream and starts, the rate the Monte Carlo is compared with.
+/// own draw of a grade's errors applied on the fly (montecarlo/driver.hpp), kMcUpdatesPerCall updates per
+/// iteration (the sample counter runs on, so every iteration draws new noise). `grade` empty: the batch
+/// engine itself (VehicleBatch) on the same shared stream and starts, at its own kEpochs per call with
+/// per-vehicle increments (its standard rate, which the Monte Carlo is compared with).
 template <class K>
 void bm_montecarlo(benchmark::State& st, std::size_t n, const std::string& grade, OpCounts ops) {
   constexpr int S = K::kSamples;
   const NavState<double> init = vehicle_initial(3);
-  std::vector<Increment<double>> shared(kEpochs * S);
+  const std::size_t updates = grade.empty() ? kEpochs : kMcUpdatesPerCall;
+  std::vector<Increment<double>> shared(updates * S);
   for (std::size_t k = 0; k < shared.size(); ++k)
     shared[k] = vehicle_increment(3, k);
   Restarts restarts(S);
@@ -370,7 +378,14 @@ void bm_montecarlo(benchmark::State& st, std::size_t n, const std::string& grade
   }
   if (!finite)
     st.SkipWithError("non-finite vehicles in the benchmark workload");
-  set_counters(st, double(n * kEpochs), ops, bytes_per_vstep(Order::vehicle_major, S), 1);
+  // The Monte Carlo reads the one shared stream (cache-resident) and moves each vehicle's state in and out
+  // once per call; the engine also reads each vehicle's own increments.
+  const double mc_bytes =
+      2.0 * 8.0 *
+      double(batch::field_count<NavState<double>>() + batch::field_count<sensors::ImuErrorState<double>>()) /
+      double(updates);
+  set_counters(st, double(n * updates), ops,
+               grade.empty() ? bytes_per_vstep(Order::vehicle_major, S) : mc_bytes, 1);
 }
 
 // --- Registration ---

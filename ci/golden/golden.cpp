@@ -1,8 +1,10 @@
 // strapbench_golden: the reproducibility check. A few seconds of three reference motions at two rates go
 // through every catalogue kernel; the generated increments and truth, and every kernel's states at every
-// navigation epoch, are hashed and compared with ci/golden/hashes.txt. The floating-point rule
-// (kernels/README.md) makes the bits the same in every build: -march=native (AVX-512, 8 lanes), x86-64-v3
-// (AVX2, 4 lanes), x86-64-v2 (SSE, 2 lanes, software fma), GCC or Clang, -O3 or the sanitizers' -O1.
+// navigation epoch, and 11 Monte Carlo vehicles with each grade's sensor errors drawn on the fly (the
+// generator, the normals and the error model), are hashed and compared with ci/golden/hashes.txt. The
+// floating-point rule (kernels/README.md) makes the bits the same in every build: -march=native (AVX-512,
+// 8 lanes), x86-64-v3 (AVX2, 4 lanes), x86-64-v2 (SSE, 2 lanes, software fma), GCC or Clang, -O3 or the
+// sanitizers' -O1.
 //
 // Within one build it also checks that the batch engine (both orders, one and two threads, a pack and a
 // tail) ends every vehicle in the scalar driver's bits.
@@ -27,9 +29,11 @@
 #include "strapbench/io/imu_file.hpp"
 #include "strapbench/io/nav_file.hpp"
 #include "strapbench/kernels/catalogue.hpp"
+#include "strapbench/montecarlo/driver.hpp"
 #include "strapbench/reference/catalogue.hpp"
 #include "strapbench/reference/generator.hpp"
 #include "strapbench/run/mechanize.hpp"
+#include "strapbench/sensors/grades.hpp"
 
 namespace strapbench {
 namespace {
@@ -97,6 +101,38 @@ std::vector<Case> make_cases(std::map<std::string, std::string>& lines) {
     }
   }
   return cases;
+}
+
+/// The Monte Carlo's bits: 11 vehicles (a pack and a tail on every lane width) of `seed` with each preset
+/// grade's errors drawn on the fly (Philox, float Box–Muller, the error model) over one case, advanced in
+/// one call from an even sample and in uneven calls from odd ones (the paired and the sample-by-sample
+/// noise paths): every vehicle's navigation and error state at the end, hashed. Equal calls must agree.
+int hash_montecarlo(const Case& c, std::map<std::string, std::string>& lines) {
+  const std::size_t n = 11;
+  int differ = 0;
+  for (const sensors::ImuGrade& g : sensors::imu_grades()) {
+    const auto run = [&](std::initializer_list<std::size_t> cuts) {
+      montecarlo::MonteCarloBatch<SeedKernel> mc(n, io::to_state(c.initial), g.spec, c.samples.front().dt, 15,
+                                                 1);
+      std::size_t at = 0;
+      for (std::size_t cut : cuts) {
+        mc.advance(std::span<const Increment<double>>(c.samples.data() + at, cut - at), std::uint32_t(at));
+        at = cut;
+      }
+      Hash h;
+      for (std::size_t i = 0; i < n; ++i) {
+        h.add(mc.state(i));
+        sensors::ImuErrorState<double> e = mc.errors(i);
+        e.for_each_field([&](double& x) { h.add(x); });
+      }
+      return h.hex();
+    };
+    const std::size_t all = c.samples.size();
+    const std::string one = run({all}), split = run({1, 8, 9, 10, all / 2 + 1, all});
+    differ += one != split;
+    lines["montecarlo seed " + g.name + " " + c.name] = one;
+  }
+  return differ;
 }
 
 /// The scalar driver's hash of every epoch's whole state, and the batch engine against its final states.
@@ -178,7 +214,9 @@ void write_golden(const std::string& path, const std::map<std::string, std::stri
   {
     std::ofstream f(tmp);
     f << "# strapbench golden hashes (FNV-1a 64 of the doubles' bytes): the reference increments and truth,\n"
-         "# and every kernel's whole state at every epoch (scalar driver). Every build must reproduce them.\n"
+         "# every kernel's whole state at every epoch (scalar driver), and the Monte Carlo's vehicles with "
+         "each\n"
+         "# grade's sensor errors. Every build must reproduce them.\n"
          "# Regenerate, in the commit that changes results on purpose: strapbench_golden --update <this "
          "file>\n";
     for (const auto& [what, hash] : lines)
@@ -203,6 +241,9 @@ int run(int argc, char** argv) {
   const std::vector<Case> cases = make_cases(lines);
   int differ = 0;
   for_each_kernel([&]<class K>() { differ += hash_kernel<K>(cases, lines); });
+  for (const Case& c : cases)
+    if (c.name == "flight@100Hz")
+      differ += hash_montecarlo(c, lines);
   std::printf("golden: %zu hashes (%zu cases, %d kernels), built for %zu lanes per pack\n", lines.size(),
               cases.size(), Catalogue::size, kLanes<Batch>);
   if (mode == "--update") {

@@ -59,6 +59,15 @@ void check_against_scalar(const char* motion) {
   a.advance(std::span<const Increment<double>>(d.exact.data() + half, n - half), std::uint32_t(half));
   MonteCarloBatch<K> b(20, d.init, spec, 0.01, 2024, 2);
   b.advance(std::span<const Increment<double>>(d.exact.data(), n), 0);
+  // A one-sample kernel can start a block at an odd sample, where the driver corrupts sample by sample
+  // instead of by pairs (sensors::corrupt_pair): the same bits either way.
+  if constexpr (K::kSamples == 1) {
+    MonteCarloBatch<K> c(20, d.init, spec, 0.01, 2024, 1);
+    for (const auto& [from, to] : {std::pair<std::size_t, std::size_t>{0, 3}, {3, 10}, {10, n}})
+      c.advance(std::span<const Increment<double>>(d.exact.data() + from, to - from), std::uint32_t(from));
+    for (std::size_t i : {0u, 7u, 8u, 19u})
+      EXPECT_TRUE(same(b.state(i), c.state(i))) << motion << " vehicle " << i << ": odd block starts";
+  }
   for (std::size_t i : {0u, 5u, 7u, 8u, 19u}) {
     EXPECT_TRUE(same(a.state(i), b.state(i)))
         << motion << " vehicle " << i << ": N = 37 vs 20, blocks, threads";

@@ -1,5 +1,6 @@
-// Philox4x32-10 against Random123's published known-answer vectors; the keying's independence of pack and
-// lane; the logarithm against long double; the normals' moments against their sampling distributions.
+// Philox4x32-7 and -10 against Random123's published known-answer vectors; the keying's independence of pack
+// and lane; the float logarithm, sin/cos and Box–Muller against long double; the normals' moments against
+// their sampling distributions.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,8 +17,8 @@ struct Kat {
   std::array<std::uint32_t, 2> key;
   std::array<std::uint32_t, 4> out;
 };
-// Random123 1.x, tests/kat_vectors, the three philox4x32 10 lines.
-constexpr Kat kKats[] = {
+// Random123 1.x, tests/kat_vectors: the three philox4x32 10 lines, then the three philox4x32 7 lines.
+constexpr Kat kKats10[] = {
     {{0, 0, 0, 0}, {0, 0}, {0x6627e8d5, 0xe169c58d, 0xbc57ac4c, 0x9b00dbd8}},
     {{0xffffffff, 0xffffffff, 0xffffffff, 0xffffffff},
      {0xffffffff, 0xffffffff},
@@ -26,29 +27,50 @@ constexpr Kat kKats[] = {
      {0xa4093822, 0x299f31d0},
      {0xd16cfe09, 0x94fdcceb, 0x5001e420, 0x24126ea1}},
 };
+constexpr Kat kKats7[] = {
+    {{0, 0, 0, 0}, {0, 0}, {0x5f6fb709, 0x0d893f64, 0x4f121f81, 0x4f730a48}},
+    {{0xffffffff, 0xffffffff, 0xffffffff, 0xffffffff},
+     {0xffffffff, 0xffffffff},
+     {0x5207ddc2, 0x45165e59, 0x4d8ee751, 0x8c52f662}},
+    {{0x243f6a88, 0x85a308d3, 0x13198a2e, 0x03707344},
+     {0xa4093822, 0x299f31d0},
+     {0x4dfccaba, 0x190a87f0, 0xc47362ba, 0xb6b5242a}},
+};
 
-TEST(Philox, ScalarMatchesRandom123KnownAnswers) {
-  for (const Kat& k : kKats) {
+template <int R>
+void expect_scalar_kats(const Kat (&kats)[3]) {
+  for (const Kat& k : kats) {
     const PhiloxBlock<std::uint64_t> c{k.ctr[0], k.ctr[1], k.ctr[2], k.ctr[3]};
-    const auto r = philox4x32<10>(c, k.key[0], k.key[1]);
+    const auto r = philox4x32<R>(c, k.key[0], k.key[1]);
     for (int i = 0; i < 4; ++i)
-      EXPECT_EQ(r[i], k.out[i]) << "word " << i;
+      EXPECT_EQ(r[i], k.out[i]) << R << " rounds, word " << i;
   }
 }
-
-TEST(Philox, EveryBatchLaneMatchesRandom123KnownAnswers) {
+template <int R>
+void expect_batch_kats(const Kat (&kats)[3]) {
   using U = IntLanesOf<Batch>;
-  for (const Kat& k : kKats) {
+  for (const Kat& k : kats) {
     const PhiloxBlock<U> c{U(std::uint64_t(k.ctr[0])), U(std::uint64_t(k.ctr[1])), U(std::uint64_t(k.ctr[2])),
                            U(std::uint64_t(k.ctr[3]))};
-    const auto r = philox4x32<10>(c, k.key[0], k.key[1]);
+    const auto r = philox4x32<R>(c, k.key[0], k.key[1]);
     for (int i = 0; i < 4; ++i) {
       alignas(64) std::uint64_t v[kLanes<Batch>];
       r[i].store_aligned(v);
       for (std::size_t l = 0; l < kLanes<Batch>; ++l)
-        EXPECT_EQ(v[l], k.out[i]) << "word " << i << " lane " << l;
+        EXPECT_EQ(v[l], k.out[i]) << R << " rounds, word " << i << " lane " << l;
     }
   }
+}
+
+TEST(Philox, ScalarMatchesRandom123KnownAnswers) {
+  expect_scalar_kats<10>(kKats10);
+  expect_scalar_kats<7>(kKats7);
+  static_assert(kPhiloxRounds == 7, "the draws' round count is the one checked here");
+}
+
+TEST(Philox, EveryBatchLaneMatchesRandom123KnownAnswers) {
+  expect_batch_kats<10>(kKats10);
+  expect_batch_kats<7>(kKats7);
 }
 
 // Vehicle i's normals are a function of (seed, sample, stream, i) only: the same in any lane of any pack.
@@ -72,24 +94,54 @@ TEST(Philox, VehicleDrawIsTheSameInAnyLaneOrPack) {
   EXPECT_NE(a[0], normals4<double>(seed, 77, 1, 5 + (1ull << 32))[0]);
 }
 
-TEST(LogPositive, WithinTwoUlpOfLongDouble) {
-  double worst = 0.0;
-  std::vector<double> xs;
+/// The size of one float ulp at |x| (x normal).
+double float_ulp(long double x) {
+  const float f = float(std::abs(x));
+  return double(std::nextafter(f, 1e30f)) - double(f);
+}
+
+TEST(LogUnitFloat, WithinTwoUlpOfLongDouble) {
+  std::vector<float> us;
   for (std::uint64_t w = 0; w < (1ull << 32); w += 104729ull * 7)  // ~5900 words over the whole range
-    xs.push_back(uniform_open(w));
-  for (double x : {0x1p-33, 0.5, 0.70710678118654746, 0.70710678118654757, 1.0 - 0x1p-33, 1e-300, 3.0, 1e300})
-    xs.push_back(x);
-  for (double x : xs) {
-    const long double exact = std::log(static_cast<long double>(x));
-    const double got = log_positive(x);
-    const double ulp = std::nextafter(std::abs(double(exact)), 1e308) - std::abs(double(exact));
-    const double err = double(std::abs(static_cast<long double>(got) - exact)) / ulp;
+    us.push_back(std::fma(float(std::int32_t(w >> 1)), 0x1p-31f, 0x1p-32f));
+  for (float u : {0x1p-32f, 0.5f, 0.707106769f, 0.707106829f, 1.0f - 0x1p-24f, 1.0f})
+    us.push_back(u);
+  double worst = 0.0;
+  for (float u : us) {
+    const long double exact = std::log(static_cast<long double>(u));
+    const float got = log_unit_float(u);
+    const double err = exact == 0.0L ? double(got != 0.0f) : double(std::abs(got - exact)) / float_ulp(exact);
     worst = std::max(worst, err);
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(lane_get(log_positive(Batch(x)), 0)),
-              std::bit_cast<std::uint64_t>(got));
+    EXPECT_EQ(detail::float_to_bits(got),
+              detail::float_to_bits(log_unit_float(xsimd::batch<float>(u)).get(0)));
   }
-  std::printf("[ measured ] log_positive: worst %.3f ulp over %zu arguments (bound 2)\n", worst, xs.size());
+  std::printf("[ measured ] log_unit_float: worst %.3f float ulp over %zu arguments (bound 2)\n", worst,
+              us.size());
   EXPECT_LE(worst, 2.0);
+}
+
+// Each normal against Box–Muller in long double on the same float u and angle r: √(−2 ln u)·cos/sin(qπ/2 +
+// r). The float transform's log, sqrt, sin/cos and quadrant logic together within 4 float ulp of |z|.
+TEST(BoxMullerFloat, WithinFourUlpOfLongDoubleOnTheSameInputs) {
+  constexpr long double kHalfPi = 1.570796326794896619231321691639751442L;
+  double worst = 0.0;
+  std::size_t n = 0;
+  for (std::uint64_t k = 0; k < 20000; ++k) {
+    const auto block = philox4x32<7, std::uint64_t>({k, 3, 5, 0}, 11, 13);
+    const std::uint32_t w1 = std::uint32_t(block[0]), w2 = std::uint32_t(block[1]);
+    const auto z = box_muller_float<float>(w1, w2);
+    const float u = std::fma(float(std::int32_t(w1 >> 1)), 0x1p-31f, 0x1p-32f);
+    const float r = std::fma(float(w2 & 0x3FFFFFu) + 0.5f, 0x1p-22f * 1.57079637f, -0.785398185f);
+    const long double theta = (w2 >> 30) * kHalfPi + r;
+    const long double radius = std::sqrt(-2.0L * std::log(static_cast<long double>(u)));
+    const long double exact[2] = {radius * std::cos(theta), radius * std::sin(theta)};
+    for (int i = 0; i < 2; ++i, ++n) {
+      const double err = double(std::abs(z[i] - exact[i])) / float_ulp(exact[i]);
+      worst = std::max(worst, err);
+      EXPECT_LE(err, 4.0) << "w1 " << w1 << " w2 " << w2 << " component " << i;
+    }
+  }
+  std::printf("[ measured ] box_muller_float: worst %.3f float ulp over %zu normals (bound 4)\n", worst, n);
 }
 
 // Moments of 2^20 normals against their sampling distributions: mean (σ/√n), variance (√(2/n)), skewness

@@ -87,15 +87,33 @@ class MonteCarloBatch {
       batch::load_pack(s, nav, stride_);
       batch::load_pack(e, err, stride_);
       const auto vehicles = sensors::vehicle_lanes<Batch>(p * batch::kPack);
-      for (std::size_t k = 0; k < exact.size(); k += kSamples) {
-        for (int j = 0; j < kSamples; ++j) {
-          const Increment<double>& x = exact[k + std::size_t(j)];
-          const Increment<Batch> xb{{Batch(x.dtheta.x), Batch(x.dtheta.y), Batch(x.dtheta.z)},
-                                    {Batch(x.dvel.x), Batch(x.dvel.y), Batch(x.dvel.z)},
-                                    Batch(x.dt)};
-          m[std::size_t(j)] =
-              sensors::corrupt(xb, e, coef_, seed_, k0 + std::uint32_t(k) + std::uint32_t(j), vehicles);
+      const auto broadcast = [&](std::size_t k) {
+        const Increment<double>& x = exact[k];
+        return Increment<Batch>{{Batch(x.dtheta.x), Batch(x.dtheta.y), Batch(x.dtheta.z)},
+                                {Batch(x.dvel.x), Batch(x.dvel.y), Batch(x.dvel.z)},
+                                Batch(x.dt)};
+      };
+      // Two updates at a time where the samples pair up (an even first sample number): the pair's shared
+      // noise block is transformed once (sensors::corrupt_pair). The same values as sample by sample.
+      std::size_t k = 0;
+      if (k0 % 2 == 0) {
+        std::array<Increment<Batch>, 2 * kSamples> m2;
+        for (; k + 2 * kSamples <= exact.size(); k += 2 * kSamples) {
+          for (std::size_t j = 0; j < 2 * kSamples; j += 2) {
+            const auto pair = sensors::corrupt_pair(broadcast(k + j), broadcast(k + j + 1), e, coef_, seed_,
+                                                    k0 + std::uint32_t(k + j), vehicles);
+            m2[j] = pair[0];
+            m2[j + 1] = pair[1];
+          }
+          K::template step<Batch>(s, std::span<const Increment<Batch>, kSamples>(m2.data(), kSamples));
+          K::template step<Batch>(
+              s, std::span<const Increment<Batch>, kSamples>(m2.data() + kSamples, kSamples));
         }
+      }
+      for (; k < exact.size(); k += kSamples) {
+        for (int j = 0; j < kSamples; ++j)
+          m[std::size_t(j)] = sensors::corrupt(broadcast(k + std::size_t(j)), e, coef_, seed_,
+                                               k0 + std::uint32_t(k) + std::uint32_t(j), vehicles);
         K::template step<Batch>(s, std::span<const Increment<Batch>, kSamples>(m));
       }
       batch::store_pack(s, nav, stride_);

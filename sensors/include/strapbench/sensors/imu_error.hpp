@@ -193,54 +193,90 @@ inline T round_to_quantum(const T& x, double q) {
 }
 }  // namespace detail
 
-/// Sample k of one vehicle per lane: the exact increment in, the corrupted one out; advances e's processes.
+/// The six white-noise normals of sample k (gyro x, y, z, accelerometer x, y, z), one vehicle per lane.
+/// Block (k, stream 0) gives four; block (k with its last bit cleared, stream 1) gives four for the two
+/// samples of a pair, the even sample's first two, the odd one's last two, so that a loop over pairs of
+/// samples
+/// (`corrupt_pair`) transforms three blocks per two samples instead of four. The values are a function of
+/// (seed, vehicle, k) only, whichever of the two computes them.
 template <class T>
-inline Increment<T> corrupt(const Increment<T>& exact, ImuErrorState<T>& e, const ImuErrorCoefficients& c,
-                            std::uint64_t seed, std::uint32_t k, const IntLanesOf<T>& vehicle) {
-  std::array<T, 4> w0{T(0.0), T(0.0), T(0.0), T(0.0)};
-  std::array<T, 2> w1{T(0.0), T(0.0)};
-  PhiloxBlock<IntLanesOf<T>> b1{};
-  if (c.white_noise || c.gauss_markov)  // the grade: the same for every lane
-    b1 = philox_draw(seed, k, 1, vehicle);
-  if (c.white_noise) {
-    w0 = normals4<T>(seed, k, 0, vehicle);
-    w1 = normals2<T>(b1[0], b1[1]);
-  }
+struct WhiteNoise {
+  std::array<T, 6> n;
+};
+template <class T>
+inline WhiteNoise<T> white_noise_of(const std::array<T, 4>& own, const std::array<T, 4>& shared, bool odd) {
+  const int at = odd ? 2 : 0;
+  return {{own[0], own[1], own[2], own[3], shared[std::size_t(at)], shared[std::size_t(at) + 1]}};
+}
+
+namespace detail {
+/// Sample k's errors on the exact increment, with its white-noise normals given; advances e's processes.
+template <class T>
+inline Increment<T> apply_errors(const Increment<T>& exact, ImuErrorState<T>& e,
+                                 const ImuErrorCoefficients& c, const WhiteNoise<T>& w, std::uint64_t seed,
+                                 std::uint32_t k, const IntLanesOf<T>& vehicle) {
   const T dt(c.dt);
   Increment<T> out;
   const Vec3<T> rate_bias = e.b_g + e.gm_g;
   out.dtheta = exact.dtheta + e.M_g * exact.dtheta +
-               mul_add(dt, rate_bias, T(c.arw_sigma) * Vec3<T>{w0[0], w0[1], w0[2]});
+               mul_add(dt, rate_bias, T(c.arw_sigma) * Vec3<T>{w.n[0], w.n[1], w.n[2]});
   const Vec3<T> dv = exact.dvel;
   const Vec3<T> dv2{dv.x * dv.x, dv.y * dv.y, dv.z * dv.z};
   const T inv_dt(1.0 / c.dt);
   const Vec3<T> nonlin{e.s2_a.x * dv2.x * inv_dt, e.s2_a.y * dv2.y * inv_dt, e.s2_a.z * dv2.z * inv_dt};
   const Vec3<T> force_bias = e.b_a + e.gm_a + e.dg_b;
   out.dvel =
-      dv + e.M_a * dv + nonlin + mul_add(dt, force_bias, T(c.vrw_sigma) * Vec3<T>{w0[3], w1[0], w1[1]});
+      dv + e.M_a * dv + nonlin + mul_add(dt, force_bias, T(c.vrw_sigma) * Vec3<T>{w.n[3], w.n[4], w.n[5]});
   out.dt = exact.dt;
-  if (c.gauss_markov &&
-      k % kGaussMarkovEvery == 0) {  // the grade and the sample number: the same for every lane
-    const auto w1b = normals2<T>(b1[2], b1[3]);
-    const auto w2 = normals4<T>(seed, k, 2, vehicle);
-    e.gm_g = mul_add(T(c.gyro_gm_phi), e.gm_g, T(c.gyro_gm_drive) * Vec3<T>{w1b[0], w1b[1], w2[0]});
-    e.gm_a = mul_add(T(c.accel_gm_phi), e.gm_a, T(c.accel_gm_drive) * Vec3<T>{w2[1], w2[2], w2[3]});
+  // The Gauss–Markov update on every kGaussMarkovEvery-th sample: six normals from blocks (k, 2) and (k, 3).
+  // Whether it runs depends on the grade and the sample number only: the same for every lane.
+  if (c.gauss_markov && k % kGaussMarkovEvery == 0) {
+    const auto g0 = normals4<T>(seed, k, 2, vehicle), g1 = normals4<T>(seed, k, 3, vehicle);
+    e.gm_g = mul_add(T(c.gyro_gm_phi), e.gm_g, T(c.gyro_gm_drive) * Vec3<T>{g0[0], g0[1], g0[2]});
+    e.gm_a = mul_add(T(c.accel_gm_phi), e.gm_a, T(c.accel_gm_drive) * Vec3<T>{g0[3], g1[0], g1[1]});
   }
   if (c.si.dtheta_lsb > 0.0) {
     const Vec3<T> want = out.dtheta + e.res_dtheta;
-    out.dtheta = {detail::round_to_quantum(want.x, c.si.dtheta_lsb),
-                  detail::round_to_quantum(want.y, c.si.dtheta_lsb),
-                  detail::round_to_quantum(want.z, c.si.dtheta_lsb)};
+    out.dtheta = {round_to_quantum(want.x, c.si.dtheta_lsb), round_to_quantum(want.y, c.si.dtheta_lsb),
+                  round_to_quantum(want.z, c.si.dtheta_lsb)};
     e.res_dtheta = want - out.dtheta;
   }
   if (c.si.dvel_lsb > 0.0) {
     const Vec3<T> want = out.dvel + e.res_dvel;
-    out.dvel = {detail::round_to_quantum(want.x, c.si.dvel_lsb),
-                detail::round_to_quantum(want.y, c.si.dvel_lsb),
-                detail::round_to_quantum(want.z, c.si.dvel_lsb)};
+    out.dvel = {round_to_quantum(want.x, c.si.dvel_lsb), round_to_quantum(want.y, c.si.dvel_lsb),
+                round_to_quantum(want.z, c.si.dvel_lsb)};
     e.res_dvel = want - out.dvel;
   }
   return out;
+}
+}  // namespace detail
+
+/// Sample k of one vehicle per lane: the exact increment in, the corrupted one out; advances e's processes.
+template <class T>
+inline Increment<T> corrupt(const Increment<T>& exact, ImuErrorState<T>& e, const ImuErrorCoefficients& c,
+                            std::uint64_t seed, std::uint32_t k, const IntLanesOf<T>& vehicle) {
+  WhiteNoise<T> w{};
+  if (c.white_noise)  // the grade: the same for every lane
+    w = white_noise_of<T>(normals4<T>(seed, k, 0, vehicle), normals4<T>(seed, k & ~1u, 1, vehicle),
+                          (k & 1u) != 0);
+  return detail::apply_errors(exact, e, c, w, seed, k, vehicle);
+}
+
+/// Samples k and k + 1 (k even): the same as two calls of `corrupt`, with the pair's shared block transformed
+/// once.
+template <class T>
+inline std::array<Increment<T>, 2> corrupt_pair(const Increment<T>& exact0, const Increment<T>& exact1,
+                                                ImuErrorState<T>& e, const ImuErrorCoefficients& c,
+                                                std::uint64_t seed, std::uint32_t k,
+                                                const IntLanesOf<T>& vehicle) {
+  WhiteNoise<T> w0{}, w1{};
+  if (c.white_noise) {
+    const auto shared = normals4<T>(seed, k, 1, vehicle);
+    w0 = white_noise_of<T>(normals4<T>(seed, k, 0, vehicle), shared, false);
+    w1 = white_noise_of<T>(normals4<T>(seed, k + 1, 0, vehicle), shared, true);
+  }
+  const Increment<T> out0 = detail::apply_errors(exact0, e, c, w0, seed, k, vehicle);
+  return {out0, detail::apply_errors(exact1, e, c, w1, seed, k + 1, vehicle)};
 }
 
 }  // namespace strapbench::sensors

@@ -77,24 +77,12 @@ inline PhiloxBlock<U> philox4x32(PhiloxBlock<U> c, std::uint32_t k0, std::uint32
       k0 += kPhiloxW0;
       k1 += kPhiloxW1;
     }
+    // Each word's upper half may carry garbage between rounds: the products read only the lower halves, and
+    // the lower halves are exactly Random123's words. One mask at the end instead of two per round.
     const U p0 = mul_u32(c[0], m0), p1 = mul_u32(c[2], m1);
-    const U hi0 = p0 >> 32, lo0 = p0 & lo_mask, hi1 = p1 >> 32, lo1 = p1 & lo_mask;
-    c = {hi1 ^ c[1] ^ U(std::uint64_t(k0)), lo1, hi0 ^ c[3] ^ U(std::uint64_t(k1)), lo0};
+    c = {(p1 >> 32) ^ c[1] ^ U(std::uint64_t(k0)), p1, (p0 >> 32) ^ c[3] ^ U(std::uint64_t(k1)), p0};
   }
-  return c;
-}
-
-/// A 32-bit word (in a 64-bit lane) as the double (w + 1/2)·2^-32: uniform on (0, 1), never 0 or 1.
-/// Exact: w is placed in the mantissa of 2^52 and 2^52 subtracted, no integer conversion.
-inline double uniform_open(std::uint64_t w) {
-  return (std::bit_cast<double>(w | 0x4330000000000000ull) - 4503599627370496.0 + 0.5) * 0x1p-32;
-}
-template <class A>
-inline xsimd::batch<double, A> uniform_open(const xsimd::batch<std::uint64_t, A>& w) {
-  using D = xsimd::batch<double, A>;
-  using U = xsimd::batch<std::uint64_t, A>;
-  const D d = xsimd::bitwise_cast<D>(w | U(std::uint64_t(0x4330000000000000ull)));
-  return (d - D(4503599627370496.0) + D(0.5)) * D(0x1p-32);
+  return {c[0] & lo_mask, c[1] & lo_mask, c[2] & lo_mask, c[3] & lo_mask};
 }
 
 /// The vehicle indices of one lane value: `first` for T = double; first, first + 1, ... across a batch.
@@ -110,13 +98,19 @@ inline IntLanesOf<T> vehicle_lanes(std::uint64_t first) {
   }
 }
 
+/// Rounds of the draws strapbench makes: 7, the fewest with which Philox4x32 passes TestU01's BigCrush
+/// (Salmon et al. 2011, table 2: "Crush-resistant"), rather than Random123's default 10, whose three
+/// further rounds are a margin against statistical tests no IMU noise needs: they cost a Monte Carlo with white
+/// noise ~15% of its time (montecarlo/README.md). Both round counts are checked against Random123's answers.
+inline constexpr int kPhiloxRounds = 7;
+
 /// The strapbench keying: key = the 64-bit seed; counter = (sample, stream, vehicle low, vehicle high).
 /// `stream` tells apart the draws of one sample (which quantity, which block of four).
 template <class U>
 inline PhiloxBlock<U> philox_draw(std::uint64_t seed, std::uint32_t sample, std::uint32_t stream,
                                   const U& vehicle) {
   const U lo_mask = U(std::uint64_t(0xffffffffu));
-  return philox4x32<10, U>(
+  return philox4x32<kPhiloxRounds, U>(
       {U(std::uint64_t(sample)), U(std::uint64_t(stream)), vehicle & lo_mask, vehicle >> 32},
       std::uint32_t(seed), std::uint32_t(seed >> 32));
 }
