@@ -25,6 +25,7 @@ endif()
 
 add_subdirectory(kernels)
 add_subdirectory(io)
+add_subdirectory(parallel)
 add_subdirectory(reference)
 add_subdirectory(sensors)
 add_subdirectory(errorstate)

@@ -4,7 +4,8 @@ target_link_libraries(strapbench_cli_args PUBLIC strapbench::io PRIVATE strapben
 
 add_executable(strapbench main.cpp cmd_report.cpp cmd_kernels.cpp cmd_mechanize.cpp cmd_reference.cpp cmd_gate.cpp)
 target_link_libraries(strapbench PRIVATE strapbench_cli_args strapbench::io strapbench::kernels strapbench::reference
-                                         strapbench::validate strapbench::sensors strapbench_gates strapbench_options)
+                                         strapbench::validate strapbench::sensors strapbench_gates strapbench::parallel
+                                         strapbench_options)
 # propagate: the batch engine, threaded with OpenMP.
 target_sources(strapbench PRIVATE cmd_propagate.cpp)
 target_link_libraries(strapbench PRIVATE OpenMP::OpenMP_CXX)

@@ -2,10 +2,13 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <optional>
 #include <string_view>
 
+#include "agree.hpp"
 #include "commands.hpp"
 #include "strapbench/io/error.hpp"
+#include "strapbench/parallel/world.hpp"
 
 namespace {
 
@@ -13,6 +16,7 @@ struct Command {
   const char* name;
   const char* help;
   int (*run)(int, char**, int);
+  bool ranks = false;  ///< runs over MPI ranks when started by mpirun (parallel/world.hpp)
 };
 
 // One line per subcommand.
@@ -24,12 +28,12 @@ constexpr Command kCommands[] = {
      strapbench::cli::cmd_mechanize},
     {"kernels", "print the kernel catalogue", strapbench::cli::cmd_kernels},
     {"propagate", "many vehicles at once on the batch engine (SIMD packs, threads)",
-     strapbench::cli::cmd_propagate},
+     strapbench::cli::cmd_propagate, true},
     {"reference", "exact IMU increments and truth of analytic motions", strapbench::cli::cmd_reference},
     {"gate", "regression gates for CI: accuracy, work (instruction counts), speed (U test)",
      strapbench::cli::cmd_gate},
     {"montecarlo", "N vehicles with their own IMU errors against the error-state model's covariance",
-     strapbench::cli::cmd_montecarlo},
+     strapbench::cli::cmd_montecarlo, true},
 };
 
 int usage(std::FILE* to) {
@@ -50,14 +54,32 @@ int main(int argc, char** argv) {
   for (const auto& c : kCommands) {
     if (name != c.name)
       continue;
+    namespace parallel = strapbench::parallel;
+    std::optional<parallel::Session> ranks;
+    if (c.ranks)
+      ranks.emplace(argc, argv);
+    // A failure on one rank alone, after the ranks agreed on the input, ends the whole job: the others
+    // would wait for it forever.
+    const auto fail = [&](int code, const char* kind, const char* what) {
+      if (parallel::size() > 1) {
+        std::fprintf(stderr, "strapbench %s: rank %d of %d: %s: %s; aborting the job\n", c.name,
+                     parallel::rank(), parallel::size(), kind, what);
+        parallel::abort(code);
+      }
+      std::fprintf(stderr, "strapbench %s: %s: %s\n", c.name, kind, what);
+      return code;
+    };
     try {
       return c.run(argc, argv, 2);
+    } catch (const strapbench::cli::AgreedFailure& e) {  // every rank is here: leave together
+      if (e.report)
+        std::fprintf(stderr, "strapbench %s: %s: %s\n", c.name, e.code == 2 ? "error" : "internal error",
+                     e.what());
+      return e.code;
     } catch (const strapbench::io::InputError& e) {
-      std::fprintf(stderr, "strapbench %s: error: %s\n", c.name, e.what());
-      return 2;
+      return fail(2, "error", e.what());
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "strapbench %s: internal error: %s\n", c.name, e.what());
-      return 3;
+      return fail(3, "internal error", e.what());
     }
   }
   std::fprintf(stderr, "strapbench: unknown command '%s'\n\n", argv[1]);

@@ -11,3 +11,11 @@ endif()
 if(STRAPBENCH_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+# MPI (Debian's libopenmpi-dev), optional: `propagate` and `montecarlo` over ranks (parallel/). Without it
+# parallel/ is one rank and everything else builds and tests the same.
+find_package(MPI COMPONENTS CXX QUIET)
+option(STRAPBENCH_MPI "propagate and montecarlo over MPI ranks (parallel/)" ${MPI_CXX_FOUND})
+if(STRAPBENCH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "STRAPBENCH_MPI is on but no MPI was found (apt-get install libopenmpi-dev openmpi-bin)")
+endif()
+message(STATUS "strapbench: MPI ${STRAPBENCH_MPI}")

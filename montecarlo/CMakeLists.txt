@@ -5,7 +5,8 @@ add_library(strapbench_montecarlo STATIC src/run.cpp)
 add_library(strapbench::montecarlo ALIAS strapbench_montecarlo)
 target_include_directories(strapbench_montecarlo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(strapbench_montecarlo PUBLIC strapbench::sensors strapbench::errorstate strapbench::kernels
-                      PRIVATE strapbench::reference strapbench::io strapbench_options OpenMP::OpenMP_CXX)
+                      PRIVATE strapbench::reference strapbench::io strapbench::parallel strapbench_options
+                              OpenMP::OpenMP_CXX)
 target_compile_definitions(strapbench_montecarlo PRIVATE STRAPBENCH_VERSION="${PROJECT_VERSION}")
 
 if(STRAPBENCH_BUILD_TESTS)

@@ -15,3 +15,16 @@ strapbench_add_test(NAME imu_errors_cli_test SOURCES imu_errors_cli_test.cpp LIB
                     LABELS unit)
 target_compile_definitions(imu_errors_cli_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
 add_dependencies(imu_errors_cli_test strapbench)
+
+# MPI (STRAPBENCH_MPI): mpirun -np 1, 2, 3 against one process, on loopback and shared memory only.
+# TIMEOUT is a hang guard (a run that should abort and does not), not a speed limit: each case takes seconds.
+if(STRAPBENCH_MPI)
+  foreach(case montecarlo propagate bad-input failing-rank)
+    add_test(NAME Mpi.${case}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh ${case} $<TARGET_FILE:strapbench> ${MPIEXEC_EXECUTABLE}
+                     ${CMAKE_CURRENT_BINARY_DIR}/mpi_${case})
+    set_tests_properties(Mpi.${case} PROPERTIES TIMEOUT 300)
+  endforeach()
+  set_tests_properties(Mpi.montecarlo Mpi.propagate PROPERTIES LABELS "mpi;validation")
+  set_tests_properties(Mpi.bad-input Mpi.failing-rank PROPERTIES LABELS "mpi;unit")
+endif()

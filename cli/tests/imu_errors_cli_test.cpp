@@ -1,6 +1,8 @@
 // `strapbench reference --imu-errors` and `strapbench montecarlo` from the outside: deterministic per seed,
 // the exact files untouched, the parameters in meta.json, and bad options named with exit code 2 and no
 // output.
+#include <algorithm>
+
 #include "cli_fixture.hpp"
 
 #include "strapbench/io/imu_file.hpp"
@@ -70,7 +72,9 @@ TEST_F(Cli, ReferenceImuErrorsBadOptionsAreNamedAndWriteNothing) {
 }
 
 TEST_F(Cli, MonteCarloWritesItsFilesAndIsDeterministic) {
-  const std::string args = "montecarlo cruise --imu-errors tactical --n 40 --duration 20 --every 5 --seed 9 ";
+  // 40 vehicles in blocks of 16, 16 and 8: per-block sums, summed in block order
+  const std::string args =
+      "montecarlo cruise --imu-errors tactical --n 40 --vehicle-block 16 --duration 20 --every 5 --seed 9 ";
   const Result a = run(args + "--out " + path("a"));
   ASSERT_EQ(a.code, 0) << a.err;
   // the plot, unless /usr/bin/python3 lacks matplotlib (then stderr says so)
@@ -85,6 +89,9 @@ TEST_F(Cli, MonteCarloWritesItsFilesAndIsDeterministic) {
   // differ.
   const auto epochs = [](const std::string& j) { return j.substr(j.find("\"epochs\"")); };
   EXPECT_EQ(epochs(ja), epochs(jb));
+  const std::string sa = slurp(path("a") + "/statistics.txt");
+  EXPECT_EQ(sa, slurp(path("b") + "/statistics.txt")) << "every double, 17 digits";
+  EXPECT_EQ(std::count(sa.begin(), sa.end(), '\n'), 1 + 5) << "a header and t = 0, 5, ..., 20 s";
   EXPECT_NE(ja.find("\"gyro_arw_deg_rt_h\": 0.125"), std::string::npos);
   EXPECT_TRUE(fs::exists(path("a") + "/summary.txt"));
 }

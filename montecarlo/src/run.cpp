@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "strapbench/errorstate/model.hpp"
 #include "strapbench/errorstate/nav_error.hpp"
@@ -10,6 +11,7 @@
 #include "strapbench/io/nav_file.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 #include "strapbench/montecarlo/driver.hpp"
+#include "strapbench/parallel/world.hpp"
 #include "strapbench/reference/catalogue.hpp"
 #include "strapbench/reference/generator.hpp"
 
@@ -35,11 +37,14 @@ std::size_t samples_per_output(const Options& opt, int kernel_samples) {
   return std::size_t(std::max<long>(kernel_samples, per / kernel_samples * kernel_samples));
 }
 
-// Errors of every vehicle at one epoch, in vehicle order: mean and covariance in fixed chunks of vehicles
-// (partial sums per chunk, summed in chunk order): the same bits for any thread count.
+// Errors of this rank's vehicles at one epoch, and their statistics over every rank's: partial sums per
+// block of `block` vehicles (in vehicle order inside a block), gathered from the ranks in block order and
+// summed in block order. The same bits for any number of ranks and threads. Mean and non-finite count on
+// every rank (the covariance needs the mean), the covariance on rank 0.
 template <class B>
-void statistics(const B& b, const NavState<double>& truth, int threads, std::array<double, 9>& mean,
-                std::array<double, 81>& cov) {
+void statistics(const B& b, std::size_t n_total, std::size_t block, const NavState<double>& truth,
+                int threads, std::array<double, 9>& mean, std::array<double, 81>& cov,
+                std::uint64_t& nonfinite) {
   const std::size_t n = b.size();
   std::vector<errorstate::NavError> err(n);
 #pragma omp parallel for schedule(static) num_threads(threads)
@@ -48,28 +53,38 @@ void statistics(const B& b, const NavState<double>& truth, int threads, std::arr
     err[std::size_t(i)] = errorstate::nav_error(s.q_bn, s.v_n, s.lat, s.lon, s.h, truth.q_bn, truth.v_n,
                                                 truth.lat, truth.lon, truth.h);
   }
-  constexpr std::size_t kChunk = 1024;
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<std::array<double, 9>> part_mean(chunks);
-  std::vector<std::array<double, 81>> part_cov(chunks);
+  const std::size_t chunks = (n + block - 1) / block;
+  constexpr std::size_t kMean = 10;  // per block: 9 sums and the count of non-finite vehicles
+  std::vector<double> part_mean(chunks * kMean);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long c = 0; c < long(chunks); ++c) {
-    std::array<double, 9> m{};
-    for (std::size_t i = std::size_t(c) * kChunk; i < std::min(n, std::size_t(c + 1) * kChunk); ++i)
-      for (int j = 0; j < 9; ++j)
+    std::array<double, kMean> m{};
+    for (std::size_t i = std::size_t(c) * block; i < std::min(n, std::size_t(c + 1) * block); ++i) {
+      bool finite = true;
+      for (int j = 0; j < 9; ++j) {
         m[j] += err[i][j];
-    part_mean[std::size_t(c)] = m;
+        finite = finite && std::isfinite(err[i][j]);
+      }
+      m[9] += finite ? 0.0 : 1.0;
+    }
+    std::copy(m.begin(), m.end(), part_mean.begin() + std::ptrdiff_t(std::size_t(c) * kMean));
   }
+  const std::vector<double> all_mean = parallel::gather(part_mean, true);
   mean.fill(0.0);
-  for (const auto& m : part_mean)
+  double bad = 0.0;
+  for (std::size_t c = 0; c < all_mean.size(); c += kMean) {
     for (int j = 0; j < 9; ++j)
-      mean[j] += m[j];
+      mean[j] += all_mean[c + std::size_t(j)];
+    bad += all_mean[c + 9];
+  }
   for (double& m : mean)
-    m /= double(n);
+    m /= double(n_total);
+  nonfinite = std::uint64_t(bad);
+  std::vector<double> part_cov(chunks * 81);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long c = 0; c < long(chunks); ++c) {
     std::array<double, 81> q{};
-    for (std::size_t i = std::size_t(c) * kChunk; i < std::min(n, std::size_t(c + 1) * kChunk); ++i) {
+    for (std::size_t i = std::size_t(c) * block; i < std::min(n, std::size_t(c + 1) * block); ++i) {
       double d[9];
       for (int j = 0; j < 9; ++j)
         d[j] = err[i][j] - mean[j];
@@ -77,14 +92,15 @@ void statistics(const B& b, const NavState<double>& truth, int threads, std::arr
         for (int k = 0; k < 9; ++k)
           q[9 * r + k] += d[r] * d[k];
     }
-    part_cov[std::size_t(c)] = q;
+    std::copy(q.begin(), q.end(), part_cov.begin() + std::ptrdiff_t(std::size_t(c) * 81));
   }
+  const std::vector<double> all_cov = parallel::gather(part_cov, false);
   cov.fill(0.0);
-  for (const auto& q : part_cov)
+  for (std::size_t c = 0; c < all_cov.size(); c += 81)
     for (int j = 0; j < 81; ++j)
-      cov[j] += q[j];
+      cov[j] += all_cov[c + std::size_t(j)];
   for (double& q : cov)
-    q /= double(n - 1);
+    q /= double(n_total - 1);
 }
 
 template <class K>
@@ -96,7 +112,7 @@ Result run_kernel(const Options& opt) {
   reference::GenerateOptions gen;
   gen.rate = opt.rate;
   gen.duration = opt.duration;
-  if (opt.progress)
+  if (opt.progress && parallel::root())
     std::fprintf(stderr, "strapbench montecarlo: reference %s, %g s at %g Hz ...\n", opt.motion.c_str(),
                  opt.duration, opt.rate);
   const reference::ReferenceData data = reference::generate(*traj, gen);
@@ -109,23 +125,30 @@ Result run_kernel(const Options& opt) {
 
   const std::size_t block = samples_per_output(opt, K::kSamples);
   const std::size_t outputs = exact.size() / block;
-  MonteCarloBatch<K> mc(opt.n, truth[0], opt.grade.spec, dt, opt.seed, opt.threads);
-  errorstate::Propagator prop(mc.coefficients().si, false);
+  const bool root = parallel::root();
+  const parallel::Range mine = parallel::owned(opt.n, opt.vehicle_block, parallel::rank(), parallel::size());
+  MonteCarloBatch<K> mc(mine.size(), truth[0], opt.grade.spec, dt, opt.seed, opt.threads, mine.first);
+  std::optional<errorstate::Propagator> prop;  // the model's P: rank 0's alone
+  if (root)
+    prop.emplace(mc.coefficients().si, false);
 
   Result r;
+  r.ranks = parallel::size();
   r.samples = outputs * block;
   r.epochs = r.samples / std::size_t(K::kSamples);
   const auto record = [&](std::size_t k) {  // after k samples
     r.t.push_back(data.truth[k].t);
     std::array<double, 9> mean;
     std::array<double, 81> cov;
-    statistics(mc, truth[k], opt.threads, mean, cov);
+    std::uint64_t nonfinite = 0;
+    statistics(mc, opt.n, opt.vehicle_block, truth[k], opt.threads, mean, cov, nonfinite);
     r.mean.push_back(mean);
     r.cov_mc.push_back(cov);
+    r.nonfinite.push_back(nonfinite);
     std::array<double, 9> s{}, sp{};
-    for (int j = 0; j < 9; ++j) {
+    for (int j = 0; prop && j < 9; ++j) {
       s[j] = std::sqrt(cov[10 * std::size_t(j)]);
-      sp[j] = std::sqrt(std::max(0.0, prop.P()(j, j)));
+      sp[j] = std::sqrt(std::max(0.0, prop->P()(j, j)));
     }
     r.sigma_mc.push_back(s);
     r.sigma_p.push_back(sp);
@@ -138,18 +161,18 @@ Result run_kernel(const Options& opt) {
     const auto e0 = clock::now();
     mc.advance(std::span<const Increment<double>>(exact.data() + k0, block), std::uint32_t(k0));
     r.engine_seconds += std::chrono::duration<double>(clock::now() - e0).count();
-    for (std::size_t a = k0; a < k0 + block; a += kPInterval) {
+    for (std::size_t a = k0; prop && a < k0 + block; a += kPInterval) {
       const std::size_t b = std::min(k0 + block, a + kPInterval);
       for (std::size_t k = a; k < b; ++k)
-        prop.add_sample(0.5 * (dcm_from_quat(truth[k].q_bn) + dcm_from_quat(truth[k + 1].q_bn)),
-                        exact[k].dtheta, exact[k].dvel, exact[k].dt);
+        prop->add_sample(0.5 * (dcm_from_quat(truth[k].q_bn) + dcm_from_quat(truth[k + 1].q_bn)),
+                         exact[k].dtheta, exact[k].dvel, exact[k].dt);
       const NavState<double>& m0 = truth[a + (b - a) / 2];
       const NavState<double>& m1 = truth[a + (b - a + 1) / 2];
-      prop.step(
+      prop->step(
           {0.5 * (m0.lat + m1.lat), 0.5 * (m0.h + m1.h), 0.5 * (m0.v_n + m1.v_n), dcm_from_quat(m0.q_bn)});
     }
     record(k0 + block);
-    if (opt.progress && (10 * (o + 1) / outputs > last_progress || o + 1 == outputs)) {
+    if (root && opt.progress && (10 * (o + 1) / outputs > last_progress || o + 1 == outputs)) {
       last_progress = 10 * (o + 1) / outputs;
       std::fprintf(
           stderr,
@@ -158,6 +181,9 @@ Result run_kernel(const Options& opt) {
           double(opt.n) * double((o + 1) * block) / double(K::kSamples) / r.engine_seconds);
     }
   }
+  r.engine_seconds = parallel::max(r.engine_seconds);  // the slowest rank's
+  if (!root)
+    return r;
   // The agreement test.
   const double k = double(opt.n - 1);
   r.checks = 7 * (r.t.size() - 1);
@@ -217,6 +243,9 @@ void check(const Options& opt) {
     throw io::InputError("--every: must be > 0 and at most the duration");
   if (opt.threads < 1)
     throw io::InputError("--threads: at least 1");
+  if (opt.vehicle_block < 8 || opt.vehicle_block % 8 != 0 || opt.vehicle_block > 100000000)
+    throw io::InputError("--vehicle-block: a multiple of 8, 8 to 1e8 (" + std::to_string(opt.vehicle_block) +
+                         ")");
 }
 
 Result run(const Options& opt) {
@@ -233,6 +262,8 @@ std::string result_json(const Options& opt, const Result& r) {
   j += "  \"rate_hz\": " + num(opt.rate) + ",\n  \"duration_s\": " + num(opt.duration) + ",\n";
   j += "  \"kernel\": \"" + opt.kernel + "\",\n  \"vehicles\": " + std::to_string(opt.n) + ",\n";
   j += "  \"seed\": " + std::to_string(opt.seed) + ",\n  \"threads\": " + std::to_string(opt.threads) + ",\n";
+  j += "  \"ranks\": " + std::to_string(r.ranks) +
+       ",\n  \"vehicle_block\": " + std::to_string(opt.vehicle_block) + ",\n";
   j += "  \"grade\": " + sensors::imu_grade_json(opt.grade, "  ") + ",\n";
   j += "  \"model\": \"errorstate/model.hpp: 42 states, Phi second order over 10-sample intervals\",\n";
   j += "  \"components\": [";
@@ -250,12 +281,29 @@ std::string result_json(const Options& opt, const Result& r) {
   j += "  \"vehicle_steps_per_s\": " + num(double(opt.n) * double(r.epochs) / r.engine_seconds) + ",\n";
   j += "  \"epochs\": [\n";
   for (std::size_t i = 0; i < r.t.size(); ++i) {
-    j += "    {\"t\": " + num(r.t[i]) + ", \"mean\": " + arr(r.mean[i]) +
-         ", \"sigma_mc\": " + arr(r.sigma_mc[i]) + ", \"sigma_p\": " + arr(r.sigma_p[i]) +
-         ", \"cov_mc\": " + arr(r.cov_mc[i]) + "}";
+    j += "    {\"t\": " + num(r.t[i]) + ", \"nonfinite\": " + std::to_string(r.nonfinite[i]) +
+         ", \"mean\": " + arr(r.mean[i]) + ", \"sigma_mc\": " + arr(r.sigma_mc[i]) +
+         ", \"sigma_p\": " + arr(r.sigma_p[i]) + ", \"cov_mc\": " + arr(r.cov_mc[i]) + "}";
     j += i + 1 < r.t.size() ? ",\n" : "\n";
   }
   return j + "  ]\n}\n";
+}
+
+std::string statistics_text(const Result& r) {
+  std::string s =
+      "# t nonfinite mean[9] cov[81] (row-major); components dr_N dr_E dr_D dv_N dv_E dv_D phi_N phi_E "
+      "phi_D [m, m/s, rad]\n";
+  char buf[32];
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.17g %llu", r.t[i], (unsigned long long)r.nonfinite[i]);
+    s += buf;
+    for (double x : r.mean[i])
+      std::snprintf(buf, sizeof buf, " %.17g", x), s += buf;
+    for (double x : r.cov_mc[i])
+      std::snprintf(buf, sizeof buf, " %.17g", x), s += buf;
+    s += "\n";
+  }
+  return s;
 }
 
 std::string summary_text(const Options& opt, const Result& r) {
@@ -263,10 +311,10 @@ std::string summary_text(const Options& opt, const Result& r) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "strapbench montecarlo: %s, %g s at %g Hz, kernel %s, grade %s, %zu vehicles, seed %llu\n"
-                "engine loop %.2f s (%.3g vehicle-steps/s, %d thread(s)); total %.2f s\n\n",
+                "engine loop %.2f s (%.3g vehicle-steps/s, %d rank(s) x %d thread(s)); total %.2f s\n\n",
                 opt.motion.c_str(), opt.duration, opt.rate, opt.kernel.c_str(), opt.grade.name.c_str(), opt.n,
                 (unsigned long long)opt.seed, r.engine_seconds,
-                double(opt.n) * double(r.epochs) / r.engine_seconds, opt.threads, r.total_seconds);
+                double(opt.n) * double(r.epochs) / r.engine_seconds, r.ranks, opt.threads, r.total_seconds);
   s += buf;
   s += "   t [s]   component      mean       sigma_MC     sqrt(P)    ratio\n";
   const std::size_t step = std::max<std::size_t>(1, (r.t.size() - 1) / 10);

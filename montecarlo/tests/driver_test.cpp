@@ -59,6 +59,11 @@ void check_against_scalar(const char* motion) {
   a.advance(std::span<const Increment<double>>(d.exact.data() + half, n - half), std::uint32_t(half));
   MonteCarloBatch<K> b(20, d.init, spec, 0.01, 2024, 2);
   b.advance(std::span<const Increment<double>>(d.exact.data(), n), 0);
+  // one rank's share: vehicles 13..35 of the run (a start that is no whole pack)
+  MonteCarloBatch<K> c(23, d.init, spec, 0.01, 2024, 1, 13);
+  c.advance(std::span<const Increment<double>>(d.exact.data(), n), 0);
+  for (std::size_t i : {13u, 16u, 20u, 21u, 35u})
+    EXPECT_TRUE(same(a.state(i), c.state(i - 13))) << motion << " vehicle " << i << ": in a batch of 13..35";
   for (std::size_t i : {0u, 5u, 7u, 8u, 19u}) {
     EXPECT_TRUE(same(a.state(i), b.state(i)))
         << motion << " vehicle " << i << ": N = 37 vs 20, blocks, threads";
@@ -76,7 +81,7 @@ void check_against_scalar(const char* motion) {
   EXPECT_NE(a.state(0).lat, a.state(1).lat);
 }
 
-TEST(MonteCarloBatch, VehicleDependsOnSeedAndIndexOnlyAndEqualsTheScalarPath) {
+TEST(MonteCarloBatch, VehicleDependsOnSeedAndIndexOnlyAndEqualsTheScalarPath) {  // and not on the offset
   check_against_scalar<SeedKernel>("drive");
   check_against_scalar<Quat4>("flight");
 }

@@ -29,10 +29,12 @@ class MonteCarloBatch {
  public:
   static constexpr int kSamples = K::kSamples;
 
-  /// n vehicles, all starting at `initial`, with errors of `spec` drawn for `seed`; samples at interval dt.
+  /// n vehicles, numbers first … first + n − 1 of the run (one rank's share), all starting at `initial`,
+  /// with errors of `spec` drawn for `seed`; samples at interval dt.
   MonteCarloBatch(std::size_t n, const NavState<double>& initial, const sensors::ImuErrorSpec& spec,
-                  double dt, std::uint64_t seed, int threads = 1)
+                  double dt, std::uint64_t seed, int threads = 1, std::uint64_t first = 0)
       : n_(n),
+        first_(first),
         stride_(batch::row_stride(n)),
         coef_(spec, dt),
         seed_(seed),
@@ -41,11 +43,14 @@ class MonteCarloBatch {
         err_(std::size_t(batch::field_count<sensors::ImuErrorState<double>>()) * stride_) {
     for (std::size_t i = 0; i < stride_; ++i) {  // padding lanes: real draws of vehicles n.., never read
       batch::store_lane(initial, nav_.data() + i, stride_);
-      batch::store_lane(sensors::draw_imu_errors<double>(coef_.si, seed_, i), err_.data() + i, stride_);
+      batch::store_lane(sensors::draw_imu_errors<double>(coef_.si, seed_, first_ + i), err_.data() + i,
+                        stride_);
     }
   }
 
   std::size_t size() const { return n_; }
+  /// The run's number of this batch's vehicle 0.
+  std::uint64_t first() const { return first_; }
   const sensors::ImuErrorCoefficients& coefficients() const { return coef_; }
 
   /// Every vehicle through the shared exact samples `exact`, whose first is sample number k0 of the run
@@ -63,6 +68,7 @@ class MonteCarloBatch {
       advance_packs(std::size_t(c), std::min(np, std::size_t(c) + 16), exact, k0);
   }
 
+  /// Vehicle first() + i.
   NavState<double> state(std::size_t i) const {
     NavState<double> s;
     batch::load_lane(s, nav_.data() + i, stride_);
@@ -86,7 +92,7 @@ class MonteCarloBatch {
       double* err = err_.data() + p * batch::kPack;
       batch::load_pack(s, nav, stride_);
       batch::load_pack(e, err, stride_);
-      const auto vehicles = sensors::vehicle_lanes<Batch>(p * batch::kPack);
+      const auto vehicles = sensors::vehicle_lanes<Batch>(first_ + p * batch::kPack);
       for (std::size_t k = 0; k < exact.size(); k += kSamples) {
         for (int j = 0; j < kSamples; ++j) {
           const Increment<double>& x = exact[k + std::size_t(j)];
@@ -103,7 +109,9 @@ class MonteCarloBatch {
     }
   }
 
-  std::size_t n_, stride_;
+  std::size_t n_;
+  std::uint64_t first_;
+  std::size_t stride_;
   sensors::ImuErrorCoefficients coef_;
   std::uint64_t seed_;
   int threads_;

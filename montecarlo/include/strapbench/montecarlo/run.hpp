@@ -21,7 +21,11 @@ struct Options {
   sensors::ImuGrade grade;
   std::uint64_t seed = 1;
   std::size_t n = 10000;
-  int threads = 1;
+  int threads = 1;  ///< OpenMP threads per rank
+  /// Vehicles per block (a multiple of 8): the unit of the decomposition over MPI ranks and of the
+  /// statistics' sums, which are summed in block order. The result depends on it (the order of the
+  /// sums), not on the number of ranks or threads.
+  std::size_t vehicle_block = 1024;
   double every = 1.0;    ///< output interval [s]
   bool progress = true;  ///< on standard error
 };
@@ -38,7 +42,9 @@ struct Result {
   std::vector<std::array<double, 9>> sigma_mc;  ///< sample standard deviation (N − 1)
   std::vector<std::array<double, 9>> sigma_p;   ///< √diag(P)
   std::vector<std::array<double, 81>> cov_mc;   ///< sample covariance, row-major
+  std::vector<std::uint64_t> nonfinite;         ///< vehicles whose errors are NaN or infinite
   std::size_t samples = 0, epochs = 0;
+  int ranks = 1;  ///< MPI ranks (parallel/world.hpp); the statistics are complete on rank 0 only
   double engine_seconds = 0.0, total_seconds = 0.0;
   // The test: at every output time after the first, each checked component's σ_MC/√P inside the
   // two-sided interval of √(χ²_{N−1}/(N−1)) at family-wise level 99% (Bonferroni over all checks).
@@ -50,6 +56,8 @@ struct Result {
 
 /// Throws io::InputError for a bad option (motion, kernel, ...), before any work.
 void check(const Options& opt);
+/// The run over every rank of the job (parallel/world.hpp), each with its blocks of vehicles: collective.
+/// The statistics (mean, covariance, non-finite counts) are reduced in block order on rank 0.
 Result run(const Options& opt);
 
 /// Quantile of χ²_k (Wilson–Hilferty: 1.7e-4 relative in the 0.5% tails at k = 100, less for larger k).
@@ -57,5 +65,8 @@ double chi2_quantile(double p, double k);
 
 std::string result_json(const Options& opt, const Result& r);
 std::string summary_text(const Options& opt, const Result& r);
+/// Per output time: t, the non-finite count, the mean (9) and the covariance (81, row-major), 17
+/// significant digits (every double as it is): the file that shows bit-identity between runs.
+std::string statistics_text(const Result& r);
 
 }  // namespace strapbench::montecarlo
