@@ -25,6 +25,13 @@ if(STRAPBENCH_MPI)
                      ${CMAKE_CURRENT_BINARY_DIR}/mpi_${case})
     set_tests_properties(Mpi.${case} PROPERTIES TIMEOUT 300)
   endforeach()
+  if(STRAPBENCH_SANITIZE)
+    # OpenMPI 4.1 leaks in its plugins at MPI_Finalize and unloads them before LeakSanitizer runs, so the
+    # leaks have no module a suppression could name: leak checks off for these tests, ASan and UBSan on.
+    foreach(case montecarlo propagate bad-input failing-rank)
+      set_tests_properties(Mpi.${case} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    endforeach()
+  endif()
   set_tests_properties(Mpi.montecarlo Mpi.propagate PROPERTIES LABELS "mpi;validation")
   set_tests_properties(Mpi.bad-input Mpi.failing-rank PROPERTIES LABELS "mpi;unit")
 endif()

@@ -38,9 +38,9 @@ std::size_t samples_per_output(const Options& opt, int kernel_samples) {
 }
 
 // Errors of this rank's vehicles at one epoch, and their statistics over every rank's: partial sums per
-// block of `block` vehicles (in vehicle order inside a block), gathered from the ranks in block order and
-// summed in block order. The same bits for any number of ranks and threads. Mean and non-finite count on
-// every rank (the covariance needs the mean), the covariance on rank 0.
+// block of `block` vehicles (in vehicle order inside a block), gathered on rank 0 in block order and
+// summed there in block order. The same bits for any number of ranks and threads. Mean and non-finite
+// count on every rank (the covariance needs the mean), the covariance on rank 0.
 template <class B>
 void statistics(const B& b, std::size_t n_total, std::size_t block, const NavState<double>& truth,
                 int threads, std::array<double, 9>& mean, std::array<double, 81>& cov,
@@ -69,17 +69,17 @@ void statistics(const B& b, std::size_t n_total, std::size_t block, const NavSta
     }
     std::copy(m.begin(), m.end(), part_mean.begin() + std::ptrdiff_t(std::size_t(c) * kMean));
   }
-  const std::vector<double> all_mean = parallel::gather(part_mean, true);
-  mean.fill(0.0);
-  double bad = 0.0;
-  for (std::size_t c = 0; c < all_mean.size(); c += kMean) {
-    for (int j = 0; j < 9; ++j)
-      mean[j] += all_mean[c + std::size_t(j)];
-    bad += all_mean[c + 9];
-  }
-  for (double& m : mean)
-    m /= double(n_total);
-  nonfinite = std::uint64_t(bad);
+  // Block sums to rank 0, summed there in block order; the mean (and count) back to every rank.
+  const std::vector<double> all_mean = parallel::gather(part_mean, false);
+  std::array<double, kMean> total{};
+  for (std::size_t c = 0; c < all_mean.size(); c += kMean)
+    for (std::size_t j = 0; j < kMean; ++j)
+      total[j] += all_mean[c + j];
+  for (std::size_t j = 0; j < 9; ++j)
+    total[j] /= double(n_total);
+  parallel::broadcast(total);
+  std::copy(total.begin(), total.begin() + 9, mean.begin());
+  nonfinite = std::uint64_t(total[9]);
   std::vector<double> part_cov(chunks * 81);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long c = 0; c < long(chunks); ++c) {

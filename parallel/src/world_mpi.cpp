@@ -80,6 +80,11 @@ std::vector<std::uint8_t> gather(std::span<const std::uint8_t> mine, bool to_all
   return gather_as(mine, to_all, MPI_UINT8_T);
 }
 
+void broadcast(std::span<double> data) {
+  if (g_active)
+    MPI_Bcast(data.data(), int(data.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+}
+
 std::uint64_t sum(std::uint64_t mine) {
   std::uint64_t all = mine;
   if (g_active)

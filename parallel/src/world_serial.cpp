@@ -22,6 +22,7 @@ std::vector<double> gather(std::span<const double> mine, bool) {
 std::vector<std::uint8_t> gather(std::span<const std::uint8_t> mine, bool) {
   return {mine.begin(), mine.end()};
 }
+void broadcast(std::span<double>) {}
 std::uint64_t sum(std::uint64_t mine) {
   return mine;
 }

@@ -49,6 +49,9 @@ Range owned(std::size_t n, std::size_t block, int r, int ranks);
 std::vector<double> gather(std::span<const double> mine, bool to_all);
 std::vector<std::uint8_t> gather(std::span<const std::uint8_t> mine, bool to_all);
 
+/// Rank 0's `data` on every rank (same size on every rank). Collective.
+void broadcast(std::span<double> data);
+
 /// Reductions over the ranks, on every rank. Collective. Integers and the maximum are exact in any order.
 std::uint64_t sum(std::uint64_t mine);
 std::uint64_t min(std::uint64_t mine);
