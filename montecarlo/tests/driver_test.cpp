@@ -62,12 +62,17 @@ void check_against_scalar(const char* motion) {
   // A one-sample kernel can start a block at an odd sample, where the driver corrupts sample by sample
   // instead of by pairs (sensors::corrupt_pair): the same bits either way.
   if constexpr (K::kSamples == 1) {
-    MonteCarloBatch<K> c(20, d.init, spec, 0.01, 2024, 1);
+    MonteCarloBatch<K> odd(20, d.init, spec, 0.01, 2024, 1);
     for (const auto& [from, to] : {std::pair<std::size_t, std::size_t>{0, 3}, {3, 10}, {10, n}})
-      c.advance(std::span<const Increment<double>>(d.exact.data() + from, to - from), std::uint32_t(from));
+      odd.advance(std::span<const Increment<double>>(d.exact.data() + from, to - from), std::uint32_t(from));
     for (std::size_t i : {0u, 7u, 8u, 19u})
-      EXPECT_TRUE(same(b.state(i), c.state(i))) << motion << " vehicle " << i << ": odd block starts";
+      EXPECT_TRUE(same(b.state(i), odd.state(i))) << motion << " vehicle " << i << ": odd block starts";
   }
+  // one rank's share: vehicles 13..35 of the run (a start that is no whole pack)
+  MonteCarloBatch<K> c(23, d.init, spec, 0.01, 2024, 1, 13);
+  c.advance(std::span<const Increment<double>>(d.exact.data(), n), 0);
+  for (std::size_t i : {13u, 16u, 20u, 21u, 35u})
+    EXPECT_TRUE(same(a.state(i), c.state(i - 13))) << motion << " vehicle " << i << ": in a batch of 13..35";
   for (std::size_t i : {0u, 5u, 7u, 8u, 19u}) {
     EXPECT_TRUE(same(a.state(i), b.state(i)))
         << motion << " vehicle " << i << ": N = 37 vs 20, blocks, threads";
@@ -85,7 +90,7 @@ void check_against_scalar(const char* motion) {
   EXPECT_NE(a.state(0).lat, a.state(1).lat);
 }
 
-TEST(MonteCarloBatch, VehicleDependsOnSeedAndIndexOnlyAndEqualsTheScalarPath) {
+TEST(MonteCarloBatch, VehicleDependsOnSeedAndIndexOnlyAndEqualsTheScalarPath) {  // and not on the offset
   check_against_scalar<SeedKernel>("drive");
   check_against_scalar<Quat4>("flight");
 }
