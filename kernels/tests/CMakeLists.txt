@@ -20,6 +20,7 @@ strapbench_add_test(NAME kernels_coning_test SOURCES coning_test.cpp LIBS ${_lib
 strapbench_add_test(NAME kernels_sculling_test SOURCES sculling_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_catalogue_test SOURCES catalogue_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_high_order_test SOURCES high_order_test.cpp LIBS ${_libs} LABELS unit)
+strapbench_add_test(NAME kernels_second_order_sculling_test SOURCES second_order_sculling_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_position_test SOURCES position_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_rotvec_dcm_test SOURCES rotvec_dcm_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_wgs84_published_test SOURCES wgs84_published_test.cpp LIBS ${_libs} LABELS unit)

@@ -14,6 +14,8 @@ template <template <class> class S>
 struct RotationExact<S<rotation::Exact>> : std::true_type {};
 template <int N>
 struct RotationExact<sculling::MultiSample<N, rotation::Exact>> : std::true_type {};
+template <int N, bool R>
+struct RotationExact<sculling::SecondOrder<N, R>> : std::true_type {};  // the closed form on the totals
 template <int N, int M>
 struct RotationExact<sculling::PolynomialTaylor<N, M>> : std::true_type {};
 

@@ -27,3 +27,5 @@ endif()
 
 strapbench_add_test(NAME validate_grade_tables_test SOURCES grade_tables_test.cpp LIBS strapbench::validate
                     LABELS unit)
+strapbench_add_test(NAME validate_multi_sample_velocity_test SOURCES multi_sample_velocity_test.cpp
+                    LIBS strapbench::validate strapbench::reference LABELS validation)

@@ -6,6 +6,7 @@
 #include "strapbench/kernels/composed.hpp"
 #include "strapbench/kernels/kernel_info.hpp"
 #include "strapbench/position/ne_quaternion.hpp"
+#include "strapbench/velocity/second_order_sculling.hpp"
 #include "strapbench/velocity/velocity_algorithm.hpp"
 
 namespace strapbench {
@@ -35,6 +36,39 @@ struct Quat4 : QuatMultiSample<4> {
 struct Quat5 : QuatMultiSample<5> {
   static constexpr KernelInfo kInfo{
       "quat5", "5-sample quaternion, 5-sample sculling, two-pass mid-point", kMultiSampleSource, 10, 10,
+      kSamples};
+};
+// The same coning with the velocity algorithm of velocity/second_order_sculling.hpp: the exact rotation term
+// on the update's totals and the second-order terms accumulated sample by sample, so that the velocity error
+// is a function of the sample interval, not of the update interval (issue 16). The quatN entries above, with
+// the first-order ½ ΣΔθ × ΣΔv, are the ablation: the difference is the rotation compensation only.
+template <int N>
+using QuatMultiSampleRot2 =
+    Composed<N, attitude::Quaternion<coning::MultiSample<N>, rotvec::Exact, Epoch::midpoint>,
+             velocity::Algorithm<sculling::SecondOrder<N>, gravity::TwoPass>, position::Midpoint>;
+
+inline constexpr std::string_view kRot2Source =
+    "Ignagni, JGCD 13(2), 1990 (coning); Savage, JGCD 21(2), 1998, Part 2 (rotation compensation, "
+    "second-order terms at the sample rate); Ignagni, Navigation 45(2), 1998 (N-sample sculling)";
+
+struct Quat2Rot2 : QuatMultiSampleRot2<2> {
+  static constexpr KernelInfo kInfo{
+      "quat2-rot2", "quat2, exact rotation term, sculling and 2nd-order terms per sample", kRot2Source, 4, 4,
+      kSamples};
+};
+struct Quat3Rot2 : QuatMultiSampleRot2<3> {
+  static constexpr KernelInfo kInfo{
+      "quat3-rot2", "quat3, exact rotation term, sculling and 2nd-order terms per sample", kRot2Source, 6, 4,
+      kSamples};
+};
+struct Quat4Rot2 : QuatMultiSampleRot2<4> {
+  static constexpr KernelInfo kInfo{
+      "quat4-rot2", "quat4, exact rotation term, sculling and 2nd-order terms per sample", kRot2Source, 8, 4,
+      kSamples};
+};
+struct Quat5Rot2 : QuatMultiSampleRot2<5> {
+  static constexpr KernelInfo kInfo{
+      "quat5-rot2", "quat5, exact rotation term, sculling and 2nd-order terms per sample", kRot2Source, 10, 4,
       kSamples};
 };
 struct Quat2Series2 : QuatMultiSample<2, rotvec::Series2> {
