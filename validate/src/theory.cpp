@@ -74,14 +74,14 @@ std::optional<ScullingTheory> sculling_theory(const KernelInfo& k, bool rotation
   const double X = omega * h * n, X2 = X * X;
   const double lean = gamma * theta0;  // the gravity reaction's in-phase part along body y, per unit θ0
   if (rotation_exact) {
-    // Order 4 with the closed-form rotation term: the seed's one-plus-previous sculling, once per update
-    // (N = 1) or per sample inside it (the quatN-rot2 recursion, second-order terms per sample), so in the
-    // sample interval h whatever N. Otherwise the polynomial/Taylor kernel: no closed form.
-    if (k.sculling_order != 4)
+    if (n != 1 || k.sculling_order != 4)
+      // the polynomial/Taylor kernel; N-sample forms with the closed-form rotation term. quatN-rot2 (sculling
+      // per sample) measures order 4.00 but 1.08-1.13 x th0 |A - g th0| (Wh)^4 / 60: its per-sample
+      // second-order terms add a g th0^2 part that this closed form does not model (not derived).
       return std::nullopt;
-    const double B = accel - lean, Xh2 = X2 / double(n * n);
-    return ScullingTheory{theta0 * std::abs(B) * Xh2 * Xh2 / 60.0, "th0 |A - g th0| (Wh)^4 / 60",
-                          -(60.0 / 504.0) * Xh2};
+    const double B = accel - lean;
+    return ScullingTheory{theta0 * std::abs(B) * X2 * X2 / 60.0, "th0 |A - g th0| (Wh)^4 / 60",
+                          -(60.0 / 504.0) * X2};
   }
   if (n == 1 && k.sculling_order == 2) {  // no sculling term: uncompensated sculling plus the residual
     const double lead = theta0 * (accel + 0.5 * lean) / 12.0;
