@@ -75,7 +75,10 @@ std::optional<ScullingTheory> sculling_theory(const KernelInfo& k, bool rotation
   const double lean = gamma * theta0;  // the gravity reaction's in-phase part along body y, per unit θ0
   if (rotation_exact) {
     if (n != 1 || k.sculling_order != 4)
-      return std::nullopt;  // the polynomial/Taylor kernel; N-sample forms with the closed-form rotation term
+      // the polynomial/Taylor kernel; N-sample forms with the closed-form rotation term. quatN-rot2 (sculling
+      // per sample) measures order 4.00 but 1.08-1.13 x th0 |A - g th0| (Wh)^4 / 60: its per-sample
+      // second-order terms add a g th0^2 part that this closed form does not model (not derived).
+      return std::nullopt;
     const double B = accel - lean;
     return ScullingTheory{theta0 * std::abs(B) * X2 * X2 / 60.0, "th0 |A - g th0| (Wh)^4 / 60",
                           -(60.0 / 504.0) * X2};
