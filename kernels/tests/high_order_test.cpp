@@ -36,35 +36,12 @@ Vec3<double> f_int(double a, double b) {
   return F(b) - F(a);
 }
 
-// q̇ = ½ q ⊗ ω, v̇ = C(q) f by classical RK4 with n steps.
-void rk4(double T, int n, Quat<double>& q, Vec3<double>& v) {
-  auto dq = [](const Quat<double>& a, const Vec3<double>& w) {
-    const Quat<double> p = attitude::mul_pure(a, w);
-    return Quat<double>{0.5 * p.w, 0.5 * p.x, 0.5 * p.y, 0.5 * p.z};
-  };
-  auto axpy = [](const Quat<double>& a, double s, const Quat<double>& b) {
-    return Quat<double>{a.w + s * b.w, a.x + s * b.x, a.y + s * b.y, a.z + s * b.z};
-  };
-  const double h = T / n;
-  for (int i = 0; i < n; ++i) {
-    const double t = i * h;
-    const Quat<double> k1 = dq(q, w_of(t)), k2 = dq(axpy(q, h / 2, k1), w_of(t + h / 2));
-    const Quat<double> k3 = dq(axpy(q, h / 2, k2), w_of(t + h / 2)), k4 = dq(axpy(q, h, k3), w_of(t + h));
-    const Vec3<double> a1 = rotate(q, f_of(t)), a2 = rotate(axpy(q, h / 2, k1), f_of(t + h / 2));
-    const Vec3<double> a3 = rotate(axpy(q, h / 2, k2), f_of(t + h / 2)),
-                       a4 = rotate(axpy(q, h, k3), f_of(t + h));
-    v += (h / 6) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-    q = {q.w + h / 6 * (k1.w + 2 * k2.w + 2 * k3.w + k4.w), q.x + h / 6 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x),
-         q.y + h / 6 * (k1.y + 2 * k2.y + 2 * k3.y + k4.y),
-         q.z + h / 6 * (k1.z + 2 * k2.z + 2 * k3.z + k4.z)};
-  }
-}
-
 TEST(HighOrder, ExactForACubicRateAndForce) {
   const double T = 0.08;  // |ϕ| ≈ 0.1 rad over the update
   Quat<double> q_ref = Quat<double>::identity();
   Vec3<double> v_ref = Vec3<double>::zero();
-  rk4(T, 256, q_ref, v_ref);  // truncation < 1e-18; more steps would only add rounding
+  test::rk4_attitude_velocity(w_of, f_of, 0.0, T, 256, q_ref,
+                              v_ref);  // truncation < 1e-18; more steps would only add rounding
   std::array<Increment<double>, 4> in;
   for (int i = 0; i < 4; ++i)
     in[i] = {w_int(i * T / 4, (i + 1) * T / 4), f_int(i * T / 4, (i + 1) * T / 4), T / 4};

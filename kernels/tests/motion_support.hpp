@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <span>
 
+#include "strapbench/attitude/taylor_attitude.hpp"
 #include "strapbench/nav/increment.hpp"
 #include "strapbench/nav/state.hpp"
 #include "test_support.hpp"
@@ -101,6 +102,46 @@ RunResult run_inertial(const Motion& m, int per_period, int periods, const Vec3<
   for (long k = 0; k < updates; ++k)
     inertial_update<Attitude, Sculling>(s, samples<N>(m, k, h));
   return {attitude_error(s.q_bn, m.q(t_end)), s.v_n - v_true_rate * t_end, t_end, updates};
+}
+
+/// The reference for one update: q̇ = ½ q ⊗ ω(t), v̇ = C(q) f(t) over [t0, t1] by classical RK4 in n steps,
+/// from (q, v) on.
+template <class Rate, class Force>
+void rk4_attitude_velocity(Rate w_of, Force f_of, double t0, double t1, int n, Quat<double>& q,
+                           Vec3<double>& v) {
+  auto dq = [](const Quat<double>& a, const Vec3<double>& w) {
+    const Quat<double> p = attitude::mul_pure(a, w);
+    return Quat<double>{0.5 * p.w, 0.5 * p.x, 0.5 * p.y, 0.5 * p.z};
+  };
+  auto axpy = [](const Quat<double>& a, double s, const Quat<double>& b) {
+    return Quat<double>{a.w + s * b.w, a.x + s * b.x, a.y + s * b.y, a.z + s * b.z};
+  };
+  const double h = (t1 - t0) / n;
+  for (int i = 0; i < n; ++i) {
+    const double t = t0 + i * h;
+    const Quat<double> k1 = dq(q, w_of(t)), k2 = dq(axpy(q, h / 2, k1), w_of(t + h / 2));
+    const Quat<double> k3 = dq(axpy(q, h / 2, k2), w_of(t + h / 2)), k4 = dq(axpy(q, h, k3), w_of(t + h));
+    const Vec3<double> a1 = rotate(q, f_of(t)), a2 = rotate(axpy(q, h / 2, k1), f_of(t + h / 2));
+    const Vec3<double> a3 = rotate(axpy(q, h / 2, k2), f_of(t + h / 2)),
+                       a4 = rotate(axpy(q, h, k3), f_of(t + h));
+    v += (h / 6) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+    q = {q.w + h / 6 * (k1.w + 2 * k2.w + 2 * k3.w + k4.w), q.x + h / 6 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x),
+         q.y + h / 6 * (k1.y + 2 * k2.y + 2 * k3.y + k4.y),
+         q.z + h / 6 * (k1.z + 2 * k2.z + 2 * k3.z + k4.z)};
+  }
+}
+
+/// Sculling policy Scul's body Δv for one update of N samples of length h at constant ω and f, the previous
+/// sample the same.
+template <class Scul, std::size_t N>
+Vec3<double> constant_body_dv(const Vec3<double>& w, const Vec3<double>& f, double h) {
+  NavState<double> s = NavState<double>::initial(Quat<double>::identity(), Vec3<double>::zero(), 0, 0, 0);
+  s.dtheta_prev = w * h;
+  s.dvel_prev = f * h;
+  std::array<Increment<double>, N> in;
+  for (auto& m : in)
+    m = {w * h, f * h, h};
+  return Scul::body_dv(s, std::span<const Increment<double>, N>(in));
 }
 
 }  // namespace strapbench::test

@@ -14,6 +14,7 @@ namespace strapbench {
 namespace {
 
 using test::ClassicalSculling;
+using test::constant_body_dv;
 
 // ∫₀ᵀ exp([ωt×]) f dt for constant ω, f, in closed form.
 Vec3<double> exact_constant(const Vec3<double>& w, const Vec3<double>& f, double T) {
@@ -21,17 +22,6 @@ Vec3<double> exact_constant(const Vec3<double>& w, const Vec3<double>& f, double
   const Vec3<double> th = w * T, dv = f * T;
   const Vec3<double> c = cross(th, dv);
   return dv + ((1 - std::cos(x)) / (x * x)) * c + ((1 - std::sin(x) / x) / (x * x)) * cross(th, c);
-}
-
-template <class Scul, std::size_t N>
-Vec3<double> constant_body_dv(const Vec3<double>& w, const Vec3<double>& f, double h) {
-  NavState<double> s = NavState<double>::initial(Quat<double>::identity(), Vec3<double>::zero(), 0, 0, 0);
-  s.dtheta_prev = w * h;
-  s.dvel_prev = f * h;
-  std::array<Increment<double>, N> in;
-  for (auto& m : in)
-    m = {w * h, f * h, h};
-  return Scul::body_dv(s, std::span<const Increment<double>, N>(in));
 }
 
 template <class Scul, std::size_t N>

@@ -34,28 +34,9 @@ Increment<double> increment(double t0, double t1) {
 
 // ∫ C_{b(t)}^{b(t0)} f dt over [t0, t1] by classical RK4 on q̇ = ½ q ⊗ ω, v̇ = C(q) f with n steps.
 Vec3<double> rk4_body_dv(double t0, double t1, int n) {
-  auto dq = [](const Quat<double>& a, const Vec3<double>& w) {
-    const Quat<double> p = attitude::mul_pure(a, w);
-    return Quat<double>{0.5 * p.w, 0.5 * p.x, 0.5 * p.y, 0.5 * p.z};
-  };
-  auto axpy = [](const Quat<double>& a, double s, const Quat<double>& b) {
-    return Quat<double>{a.w + s * b.w, a.x + s * b.x, a.y + s * b.y, a.z + s * b.z};
-  };
   Quat<double> q = Quat<double>::identity();
   Vec3<double> v = Vec3<double>::zero();
-  const double h = (t1 - t0) / n;
-  for (int i = 0; i < n; ++i) {
-    const double t = t0 + i * h;
-    const Quat<double> k1 = dq(q, w_of(t)), k2 = dq(axpy(q, h / 2, k1), w_of(t + h / 2));
-    const Quat<double> k3 = dq(axpy(q, h / 2, k2), w_of(t + h / 2)), k4 = dq(axpy(q, h, k3), w_of(t + h));
-    const Vec3<double> a1 = rotate(q, f_of(t)), a2 = rotate(axpy(q, h / 2, k1), f_of(t + h / 2));
-    const Vec3<double> a3 = rotate(axpy(q, h / 2, k2), f_of(t + h / 2)),
-                       a4 = rotate(axpy(q, h, k3), f_of(t + h));
-    v += (h / 6) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-    q = {q.w + h / 6 * (k1.w + 2 * k2.w + 2 * k3.w + k4.w), q.x + h / 6 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x),
-         q.y + h / 6 * (k1.y + 2 * k2.y + 2 * k3.y + k4.y),
-         q.z + h / 6 * (k1.z + 2 * k2.z + 2 * k3.z + k4.z)};
-  }
+  test::rk4_attitude_velocity(w_of, f_of, t0, t1, n, q, v);
   return v;
 }
 
@@ -85,13 +66,7 @@ TEST(SecondOrderSculling, ExactForConstantRateAndForce) {
   const Vec3<double> w{0.7, -1.1, 0.4}, f{3.0, -1.0, -9.8};
   auto check = [&](auto tag, double h) {
     constexpr std::size_t N = decltype(tag)::value;
-    NavState<double> s = NavState<double>::initial(Quat<double>::identity(), Vec3<double>::zero(), 0, 0, 0);
-    s.dtheta_prev = w * h;
-    s.dvel_prev = f * h;
-    std::array<Increment<double>, N> in;
-    for (auto& m : in)
-      m = {w * h, f * h, h};
-    const Vec3<double> dv = sculling::SecondOrder<N>::body_dv(s, std::span<const Increment<double>, N>(in));
+    const Vec3<double> dv = test::constant_body_dv<sculling::SecondOrder<N>, N>(w, f, h);
     // The closed form in long double: 1 − cos x in double would cost it ≈ 1e-14 at x = 5e-3.
     using L = long double;
     const L T = L(N) * h, x = std::sqrt(L(norm2(w))) * T;
