@@ -19,6 +19,10 @@ target_sources(strapbench PRIVATE cmd_montecarlo.cpp)
 target_link_libraries(strapbench PRIVATE strapbench::montecarlo)
 target_compile_definitions(strapbench PRIVATE
                            STRAPBENCH_MONTECARLO_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/montecarlo/plot_montecarlo.py")
+# --version: the project's version and the build's instruction set.
+target_sources(strapbench PRIVATE version.cpp)
+target_compile_definitions(strapbench PRIVATE STRAPBENCH_VERSION="${PROJECT_VERSION}"
+                           STRAPBENCH_MARCH="${STRAPBENCH_ARCH}")
 install(TARGETS strapbench)
 
 if(STRAPBENCH_BUILD_TESTS)

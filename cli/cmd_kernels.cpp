@@ -8,8 +8,23 @@
 
 namespace strapbench::cli {
 
+namespace {
+constexpr const char* kHelp =
+    R"(usage: strapbench kernels [--names]
+
+  --names   the kernel names only, one per line (for scripts: `for k in $(strapbench kernels --names)`)
+
+Output: per kernel its name, samples per update N, coning and sculling orders (the power of the update
+interval in the per-update error on the coning / sculling references), its description, and its source.
+)";
+}  // namespace
+
 int cmd_kernels(int argc, char** argv, int first) {
-  Args args(argc, argv, first, {"names"});
+  Args args(argc, argv, first, {"names", "help"});
+  if (args.flag("help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
   const bool names_only = args.flag("names");
   args.finish();
   if (!names_only)

@@ -37,7 +37,9 @@ constexpr Command kCommands[] = {
 };
 
 int usage(std::FILE* to) {
-  std::fprintf(to, "usage: strapbench COMMAND [options]   (strapbench COMMAND --help for its options)\n\n");
+  std::fprintf(to,
+               "usage: strapbench COMMAND [options]   (strapbench COMMAND --help for its options)\n"
+               "       strapbench --version\n\n");
   for (const auto& c : kCommands)
     std::fprintf(to, "  %-12s %s\n", c.name, c.help);
   return to == stdout ? 0 : 2;
@@ -51,6 +53,8 @@ int main(int argc, char** argv) {
   const std::string_view name = argv[1];
   if (name == "--help" || name == "-h" || name == "help")
     return usage(stdout);
+  if (name == "--version")
+    return strapbench::cli::print_version();
   for (const auto& c : kCommands) {
     if (name != c.name)
       continue;
