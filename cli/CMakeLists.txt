@@ -1,6 +1,6 @@
 # The `strapbench` executable: one subcommand per cmd_*.cpp, dispatched from main.cpp.
 add_library(strapbench_cli_args STATIC args.cpp)
-target_link_libraries(strapbench_cli_args PUBLIC strapbench::io PRIVATE strapbench_options)
+target_link_libraries(strapbench_cli_args PUBLIC strapbench::io strapbench::kernels PRIVATE strapbench_options)
 
 add_executable(strapbench main.cpp cmd_report.cpp cmd_kernels.cpp cmd_mechanize.cpp cmd_reference.cpp cmd_gate.cpp)
 target_link_libraries(strapbench PRIVATE strapbench_cli_args strapbench::io strapbench::kernels strapbench::reference
@@ -19,6 +19,10 @@ target_sources(strapbench PRIVATE cmd_montecarlo.cpp)
 target_link_libraries(strapbench PRIVATE strapbench::montecarlo)
 target_compile_definitions(strapbench PRIVATE
                            STRAPBENCH_MONTECARLO_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/montecarlo/plot_montecarlo.py")
+# compare: a navigation file against a truth file, and its plot.
+target_sources(strapbench PRIVATE cmd_compare.cpp)
+target_compile_definitions(strapbench PRIVATE
+                           STRAPBENCH_COMPARE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/validate/plot_compare.py")
 # --version: the project's version and the build's instruction set.
 target_sources(strapbench PRIVATE version.cpp)
 target_compile_definitions(strapbench PRIVATE STRAPBENCH_VERSION="${PROJECT_VERSION}"

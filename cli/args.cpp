@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "strapbench/earth/gravity_model.hpp"
 #include "strapbench/io/error.hpp"
 
 namespace strapbench::cli {
@@ -62,6 +63,19 @@ std::string Args::require(const std::string& name) {
 
 bool Args::flag(const std::string& name) {
   return get(name).has_value();
+}
+
+std::string apply_gravity_option(Args& args) {
+  const std::string name = args.get_or("gravity", "wgs84");
+  const auto model = wgs84::find_gravity_model(name);
+  if (!model) {
+    std::string known;
+    for (const auto& m : wgs84::kGravityModels)
+      known += (known.empty() ? "" : ", ") + std::string(m.name);
+    throw io::InputError("--gravity: unknown model '" + name + "' (known: " + known + ")");
+  }
+  wgs84::set_gravity_model(*model);
+  return name;
 }
 
 void Args::finish() const {

@@ -8,8 +8,21 @@
 
 namespace strapbench::cli {
 
+/// The usage lines of --gravity, for every command that computes.
+#define STRAPBENCH_GRAVITY_HELP                                                                       \
+  "  --gravity NAME    normal-gravity model of the run, for the kernels and the reference generator " \
+  "alike:\n"                                                                                          \
+  "                    wgs84 (default: NIMA TR8350.2 eq. 4-1 x 4-3), grs80-series (Moritz 1980, as "  \
+  "KF-GINS),\n"                                                                                       \
+  "                    somigliana-free-air (Somigliana x (1 - 2h/a), as pyins)\n"
+
 /// "a,b,,c" → {"a", "b", "c"}: the comma lists of --kernels and the like (empty items dropped).
 std::vector<std::string> split_list(const std::string& s);
+
+class Args;
+/// Reads --gravity and sets the process's normal-gravity model (earth/gravity_model.hpp; wgs84 when absent);
+/// an unknown name is an InputError listing the known ones. Returns the model's name.
+std::string apply_gravity_option(Args& args);
 
 class Args {
  public:

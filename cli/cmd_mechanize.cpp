@@ -30,7 +30,12 @@ constexpr const char* kHelp =
                     in one sample is always rejected (aliasing)
   --max-accel A     reject samples whose |dvel|/dt exceeds A m/s^2 (default 2000, about 200 g)
   --max-height H    initial heights up to H m (default 100000; the floor is -12000 m)
-
+  --first-sample C  what the first record is: `interval` (default: the increments over (t0, t_1], the
+                    record's time after the initial state's, as strapbench's references and PSINS write
+                    them) or `history` (the record lies at t0 and is the previous sample of the first
+                    update: its dtheta, dvel seed the one-plus-previous coning and sculling terms, as
+                    KF-GINS-style files are written)
+)" STRAPBENCH_GRAVITY_HELP R"(
 Exit codes: 0 done; 1 the navigation went non-finite (the first epoch named, nothing written); 2 bad input.
 
 Output: one line per navigation epoch, the initial one first: time [s], lat, lon [deg], h [m],
@@ -54,11 +59,16 @@ int cmd_mechanize(int argc, char** argv, int first) {
   const double max_accel = io::parse_finite(args.get_or("max-accel", "2000"), "--max-accel");
   io::StateBounds bounds;
   bounds.max_h = io::parse_finite(args.get_or("max-height", "100000"), "--max-height");
+  const std::string first_sample = args.get_or("first-sample", "interval");
+  apply_gravity_option(args);
   args.finish();
   if (!(max_rate_dps > 0) || !(max_accel > 0) || !(bounds.max_h > bounds.min_h))
     throw io::InputError("--max-rate-dps, --max-accel: must be positive; --max-height: above -12000");
   if (init_text.has_value() == init_file.has_value())
     throw io::InputError("give exactly one of --init, --init-file");
+  if (first_sample != "interval" && first_sample != "history")
+    throw io::InputError("--first-sample: must be interval or history, not '" + first_sample + "'");
+  const bool history = first_sample == "history";
   if (!(max_gap > 1.0))
     throw io::InputError("--max-gap: must be greater than 1");
   if (!find_kernel_info(kernel))
@@ -73,15 +83,27 @@ int cmd_mechanize(int argc, char** argv, int first) {
   read.plausible = true;
   read.max_rate_rad_s = max_rate_dps * M_PI / 180.0;
   read.max_accel_mps2 = max_accel;
+  read.first_is_history = history;
   const auto records = io::read_imu_file(imu_path, read);
-  const auto samples = io::to_increments(records, init.t);
+  io::ImuWithHistory in;
+  if (history)
+    in = io::split_history(records, init.t, imu_path);
+  else
+    in.samples = io::to_increments(records, init.t);
+  const auto& samples = in.samples;
+  const std::size_t skipped = history ? 1 : 0;  // records before samples[0]
 
   std::vector<io::NavRecord> epochs{init};
   std::size_t used = 0;
   with_kernel(kernel, [&]<class K>() {
     NavState<double> s = io::to_state(init);
+    if (history) {
+      s.dtheta_prev = in.previous.dtheta;
+      s.dvel_prev = in.previous.dvel;
+      s.dt_prev = in.previous.dt;
+    }
     used = mechanize<K>(s, samples, [&](std::size_t last, const NavState<double>& st) {
-      epochs.push_back(io::to_record(records[last].t, st));
+      epochs.push_back(io::to_record(records[last + skipped].t, st));
     });
   });
   if (used < samples.size())

@@ -52,7 +52,7 @@ Progress on standard error.
   --vehicle-block V  vehicles per block (multiple of 8, default 1024): the statistics are summed per block,
                    in block order, and MPI ranks own whole blocks; the result depends on V, not on the
                    number of ranks or threads
-
+)" STRAPBENCH_GRAVITY_HELP R"(
 Under an MPI launcher (`mpirun -np R strapbench montecarlo ...`, build with STRAPBENCH_MPI) the ranks share
 the vehicles in whole blocks; rank 0 writes the files. The same bits as one process.
   --no-plot        skip the plot
@@ -115,6 +115,7 @@ int cmd_montecarlo(int argc, char** argv, int first) {
     opt.threads = int(whole(args.get_or("threads", "1"), "--threads", 1));
     opt.vehicle_block = whole(args.get_or("vehicle-block", "1024"), "--vehicle-block", 8);
     no_plot = args.flag("no-plot");
+    apply_gravity_option(args);
     args.finish();
     opt.grade = sensors::load_imu_grade(grade, "--imu-errors");
     montecarlo::check(opt);

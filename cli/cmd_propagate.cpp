@@ -45,7 +45,7 @@ constexpr const char* kHelp =
   --vehicle-block V  vehicles per block of the decomposition over MPI ranks (default 1024; no effect on
                      the result)
   --max-memory GB    refuse a run whose estimated memory exceeds this (default: the machine's MemAvailable)
-
+)" STRAPBENCH_GRAVITY_HELP R"(
 Output without --out: the final state of every vehicle, one line each in vehicle order (navigation file
 columns). Vehicles whose state became NaN or infinite are listed on standard error (exit code 1); the
 others are unaffected by them.
@@ -257,6 +257,7 @@ int cmd_propagate(int argc, char** argv, int first) {
     const double max_gap = io::parse_finite(args.get_or("max-gap", "5"), "--max-gap");
     timing = args.flag("timing");
     const auto max_memory_text = args.get("max-memory");
+    apply_gravity_option(args);
     args.finish();
 
     if (init_text.has_value() == init_file.has_value())

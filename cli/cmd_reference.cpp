@@ -38,7 +38,7 @@ Writes the exact, error-free output of an ideal IMU on an analytic motion:
                        file of `name = value` lines (sensors/README.md)
   --seed S             the random generator's seed, 0 to 2^64-1 (required with --imu-errors)
   --vehicle I          which vehicle's draw (default 0)
-)";
+)" STRAPBENCH_GRAVITY_HELP "  (the model goes into meta.json: earth_model.gravity)\n";
 
 std::uint64_t parse_whole(const std::string& text, const char* what) {
   std::size_t used = 0;
@@ -84,6 +84,7 @@ int cmd_reference(int argc, char** argv, int first) {
   const auto imu_errors = args.get("imu-errors");
   const auto seed_text = args.get("seed");
   const auto vehicle_text = args.get("vehicle");
+  apply_gravity_option(args);
   args.finish();
   if (!imu_errors && (seed_text || vehicle_text))
     throw io::InputError(std::string(seed_text ? "--seed" : "--vehicle") + ": only with --imu-errors");

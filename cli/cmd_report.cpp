@@ -55,7 +55,8 @@ constexpr const char* kHelp =
     "  and DIR/plot_*.png (validate/plot_report.py with /usr/bin/python3 and matplotlib).\n"
     "  --quick: a small matrix (seconds); default: about 1.5 min on 2 cores; --full: about 8 min.\n"
     "  --bench-json FILE: also each kernel's scalar and batched ns per vehicle-step from the JSON of\n"
-    "    strapbench_bench --benchmark_format=json (or --benchmark_out=FILE), beside the in-process ones.\n";
+    "    strapbench_bench --benchmark_format=json (or --benchmark_out=FILE), beside the in-process "
+    "ones.\n" STRAPBENCH_GRAVITY_HELP;
 
 std::string shell_quote(const std::string& s) {
   std::string o = "'";
@@ -81,6 +82,7 @@ int cmd_report(int argc, char** argv, int first) {
   const bool quick = args.flag("quick"), full = args.flag("full"), no_plots = args.flag("no-plots");
   const std::string kernels = args.get_or("kernels", "");
   const std::string bench_json = args.get_or("bench-json", "");
+  const std::string gravity = apply_gravity_option(args);
   args.finish();
   if (quick && full)
     throw io::InputError("--quick and --full: give one of them, not both");
@@ -113,7 +115,9 @@ int cmd_report(int argc, char** argv, int first) {
   std::string command = "strapbench";
   for (int i = 1; i < argc; ++i)
     command += " " + std::string(argv[i]);
-  const std::string build = std::string("g++ ") + __VERSION__ + ", " + STRAPBENCH_BUILD_TYPE;
+  // A non-default gravity model changes every reference and kernel alike: said where the build is said.
+  const std::string build = std::string("g++ ") + __VERSION__ + ", " + STRAPBENCH_BUILD_TYPE +
+                            (gravity == "wgs84" ? "" : ", gravity model " + gravity);
 
   progress("matrix '" + spec.preset + "': " + std::to_string(spec.cases.size()) + " motion cases");
   const validate::MatrixResults m = validate::run_matrix(spec, progress);

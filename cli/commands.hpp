@@ -11,6 +11,7 @@ int cmd_propagate(int argc, char** argv, int first);
 int cmd_reference(int argc, char** argv, int first);
 int cmd_gate(int argc, char** argv, int first);
 int cmd_montecarlo(int argc, char** argv, int first);
+int cmd_compare(int argc, char** argv, int first);
 /// `strapbench --version`: the version, the build type, -march, the SIMD instruction set and its lanes.
 int print_version();
 

@@ -32,6 +32,8 @@ constexpr Command kCommands[] = {
     {"reference", "exact IMU increments and truth of analytic motions", strapbench::cli::cmd_reference},
     {"gate", "regression gates for CI: accuracy, work (instruction counts), speed (U test)",
      strapbench::cli::cmd_gate},
+    {"compare", "errors of a navigation file against a truth file: table, JSON, plot",
+     strapbench::cli::cmd_compare},
     {"montecarlo", "N vehicles with their own IMU errors against the error-state model's covariance",
      strapbench::cli::cmd_montecarlo, true},
 };

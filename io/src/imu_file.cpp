@@ -58,11 +58,26 @@ std::vector<ImuRecord> read_imu_file(const std::string& path, const ImuReadOptio
   double t_prev = opt.t0;
   read_table(path, {"time", "dtheta_x", "dtheta_y", "dtheta_z", "dvel_x", "dvel_y", "dvel_z"},
              [&](long line, const std::vector<double>& f) {
+               if (opt.first_is_history && out.empty()) {
+                 if (f[0] != opt.t0) {
+                   char buf[200];
+                   std::snprintf(buf, sizeof buf,
+                                 "field 1 (time): %.17g is not the initial state's time %.17g: with "
+                                 "--first-sample history the first record is the sample at t0",
+                                 f[0], opt.t0);
+                   throw InputError(where(path, line, buf));
+                 }
+                 out.push_back({f[0], {f[1], f[2], f[3]}, {f[4], f[5], f[6]}});
+                 lines.push_back(line);
+                 return;  // its interval lies before the file: checked below, over the first interval
+               }
                if (!(f[0] > t_prev))
                  throw InputError(where(path, line,
                                         "field 1 (time): " + std::to_string(f[0]) +
                                             " does not increase (previous " + std::to_string(t_prev) +
-                                            (out.empty() ? ", the initial state's time)" : ")")));
+                                            (out.empty() ? ", the initial state's time; a file whose first "
+                                                           "record lies at t0 needs --first-sample history)"
+                                                         : ")")));
                const double dt = f[0] - t_prev;
                t_prev = f[0];
                out.push_back({f[0], {f[1], f[2], f[3]}, {f[4], f[5], f[6]}});
@@ -70,6 +85,8 @@ std::vector<ImuRecord> read_imu_file(const std::string& path, const ImuReadOptio
                  check_plausible(path, line, out.back(), dt, opt);
                lines.push_back(line);
              });
+  if (opt.first_is_history && opt.plausible && out.size() >= 2)
+    check_plausible(path, lines[0], out[0], out[1].t - out[0].t, opt);
   // Gaps: an interval far longer than the typical one means lost samples, whose increments are missing
   // from the data; integrating across them silently would be wrong.
   if (out.size() >= 3) {
@@ -89,6 +106,16 @@ std::vector<ImuRecord> read_imu_file(const std::string& path, const ImuReadOptio
       }
   }
   return out;
+}
+
+ImuWithHistory split_history(const std::vector<ImuRecord>& records, double t0, const std::string& path) {
+  if (records.empty() || records[0].t != t0)
+    throw InputError(path + ": with --first-sample history the first record must lie at the initial time");
+  if (records.size() < 2)
+    throw InputError(path + ": only the history record at t0; no sample after it to mechanize");
+  const std::vector<ImuRecord> rest(records.begin() + 1, records.end());
+  const ImuRecord& h = records[0];
+  return {{h.dtheta, h.dvel, records[1].t - h.t}, to_increments(rest, t0)};
 }
 
 std::vector<Increment<double>> to_increments(const std::vector<ImuRecord>& records, double t0) {

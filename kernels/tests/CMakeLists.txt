@@ -24,3 +24,4 @@ strapbench_add_test(NAME kernels_second_order_sculling_test SOURCES second_order
 strapbench_add_test(NAME kernels_position_test SOURCES position_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_rotvec_dcm_test SOURCES rotvec_dcm_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_wgs84_published_test SOURCES wgs84_published_test.cpp LIBS ${_libs} LABELS unit)
+strapbench_add_test(NAME kernels_gravity_models_test SOURCES gravity_models_test.cpp LIBS ${_libs} LABELS unit)

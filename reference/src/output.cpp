@@ -50,9 +50,11 @@ std::string meta_json(const MotionInfo& motion, const ParamValues& params, const
   j += "  \"samples\": " + std::to_string(data.imu.size()) + ",\n";
   j += "  \"quadrature\": {\"rule\": \"Gauss-Legendre\", \"nodes\": " + std::to_string(data.rule.nodes) +
        ", \"subintervals\": " + std::to_string(data.rule.subintervals) + "},\n";
+  const auto& gravity = wgs84::gravity_model_info(wgs84::gravity_model());
   j += "  \"earth_model\": {\"ellipsoid\": \"WGS84\", \"a_m\": " + num(wgs84::kA) +
        ", \"f\": " + num(wgs84::kF) + ", \"omega_e_rad_s\": " + num(wgs84::kOmegaE) +
-       ", \"gravity\": \"WGS84 normal gravity, NIMA TR8350.2 eq. 4-1 x eq. 4-3, earth/wgs84.hpp\"},\n";
+       ", \"gravity\": " + quoted(std::string(gravity.name)) +
+       ", \"gravity_source\": " + quoted(std::string(gravity.source)) + "},\n";
   j += "  \"files\": {\"imu\": \"imu.txt\", \"truth\": \"truth.txt\"},\n";
   if (!extra_member.empty())
     j += "  " + extra_member + ",\n";

@@ -27,11 +27,23 @@ struct ImuReadOptions {
   bool plausible = false;
   double max_rate_rad_s = 0;
   double max_accel_mps2 = 0;
+  /// The first record lies at t0 and is the previous sample of the first update (the convention of
+  /// KF-GINS-style files, `--first-sample history`): its time must equal t0, and it is returned first.
+  bool first_is_history = false;
 };
 
 /// Reads and checks the whole file: column count, finite numbers, strictly increasing time, no gaps, and
 /// (with `plausible`) the increments' bounds, each error at its file:line and field.
 std::vector<ImuRecord> read_imu_file(const std::string& path, const ImuReadOptions& opt);
+
+/// The history record of a `first_is_history` file, as the state's previous sample (its Δθ, Δv; Δt = t_1 −
+/// t_0, the first interval, since its own started before the file), and the increments after it.
+struct ImuWithHistory {
+  Increment<double> previous;
+  std::vector<Increment<double>> samples;
+};
+/// records[0] must lie at t0 and at least one record follow it (InputError naming `path` otherwise).
+ImuWithHistory split_history(const std::vector<ImuRecord>& records, double t0, const std::string& path);
 
 /// Increments with their own Δt from the time tags (the first from t0).
 std::vector<Increment<double>> to_increments(const std::vector<ImuRecord>& records, double t0);

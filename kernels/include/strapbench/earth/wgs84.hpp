@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "strapbench/earth/gravity_model.hpp"
 #include "strapbench/lane/vec3.hpp"
 
 namespace strapbench::wgs84 {
@@ -78,11 +79,11 @@ inline Radii<T> radii(const T& lat) {
   return radii_from_sin(T(sin(lat)));
 }
 
-/// Normal (plumb-bob) gravity magnitude γ [m/s²] from sin φ and h [m]; the n-frame vector is (0, 0, γ).
-/// The deflection of the normal gravity vector off the ellipsoid normal (≲ 1e-9 g per metre of height) is
-/// neglected, as in the notes.
+/// WGS84 normal (plumb-bob) gravity magnitude γ [m/s²] from sin φ and h [m] (TR8350.2 eq. 4-1 × eq. 4-3,
+/// above); the n-frame vector is (0, 0, γ). The deflection of the normal gravity vector off the ellipsoid
+/// normal (≲ 1e-9 g per metre of height) is neglected, as in the notes.
 template <class T>
-inline T gravity_from_sin(const T& sin_lat, const T& h) {
+inline T gravity_wgs84_from_sin(const T& sin_lat, const T& h) {
   const T s2 = sin_lat * sin_lat;
   // Horner's rule, fused (the build does not contract).
   const T series = mul_add(
@@ -92,6 +93,39 @@ inline T gravity_from_sin(const T& sin_lat, const T& h) {
       T(kGamma1));
   const T gamma_0 = mul_add(T(kGammaE), s2 * series, T(kGammaE));
   return mul_add(gamma_0, h * mul_add(T(kGammaH3), h, mul_add(T(kGammaH2), s2, T(kGammaH1))), gamma_0);
+}
+
+/// The GRS80 series (GravityModel::grs80_series): its truncation after sin⁴φ leaves out Moritz's
+/// 1.262e-7 sin⁶φ term, 1.2e-6 m/s² at the poles, and GRS80's γ_e is 1.4e-6 m/s² above WGS84's.
+template <class T>
+inline T gravity_grs80_series_from_sin(const T& sin_lat, const T& h) {
+  const T s2 = sin_lat * sin_lat;
+  const T gamma_0 =
+      mul_add(T(9.7803267715), s2 * mul_add(T(0.0000232718), s2, T(0.0052790414)), T(9.7803267715));
+  return mul_add(h, mul_add(T(7.211e-13), h, mul_add(T(4.3977311e-9), s2, T(-3.0876910891e-6))), gamma_0);
+}
+
+/// Somigliana × (1 − 2h/a) (GravityModel::somigliana_free_air): it leaves out the standard's (f + m − 2f
+/// sin²φ) part of the gradient and the h² term: 9.9e-6 m/s² at 1 km and 45°, 1.4e-4 m/s² at 10 km on the
+/// equator.
+template <class T>
+inline T gravity_somigliana_free_air_from_sin(const T& sin_lat, const T& h) {
+  const T gamma_0 = gravity_wgs84_from_sin(sin_lat, T(0.0));
+  return mul_add(gamma_0, h * T(-2.0 / kA), gamma_0);
+}
+
+/// Normal gravity γ [m/s²] of the run's model (gravity_model.hpp); WGS84's (above) by default.
+template <class T>
+inline T gravity_from_sin(const T& sin_lat, const T& h) {
+  switch (gravity_model()) {
+    case GravityModel::grs80_series:
+      return gravity_grs80_series_from_sin(sin_lat, h);
+    case GravityModel::somigliana_free_air:
+      return gravity_somigliana_free_air_from_sin(sin_lat, h);
+    case GravityModel::wgs84:
+      break;
+  }
+  return gravity_wgs84_from_sin(sin_lat, h);
 }
 template <class T>
 inline T gravity(const T& lat, const T& h) {
