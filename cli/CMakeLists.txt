@@ -2,7 +2,8 @@
 add_library(strapbench_cli_args STATIC args.cpp)
 target_link_libraries(strapbench_cli_args PUBLIC strapbench::io PRIVATE strapbench_options)
 
-add_executable(strapbench main.cpp cmd_report.cpp cmd_kernels.cpp cmd_mechanize.cpp cmd_reference.cpp cmd_gate.cpp)
+add_executable(strapbench main.cpp memory.cpp cmd_report.cpp cmd_kernels.cpp cmd_mechanize.cpp cmd_reference.cpp
+                          cmd_gate.cpp)
 target_link_libraries(strapbench PRIVATE strapbench_cli_args strapbench::io strapbench::kernels strapbench::reference
                                          strapbench::validate strapbench::sensors strapbench_gates strapbench::parallel
                                          strapbench_options)

@@ -13,7 +13,12 @@ int cmd_kernels(int argc, char** argv, int first) {
   const bool names_only = args.flag("names");
   args.finish();
   if (!names_only)
-    std::printf("%-24s %2s %6s %8s  %s\n", "name", "N", "coning", "sculling", "description / source");
+    std::printf(
+        "max|phi|: rotation per update [rad] up to which the algorithms hold to their declared orders "
+        "(kernels/README.md, Validity); `mechanize` warns past it\n");
+  if (!names_only)
+    std::printf("%-24s %2s %6s %8s %7s  %s\n", "name", "N", "coning", "sculling", "max|phi|",
+                "description / source");
   for_each_kernel([&]<class K>() {
     const KernelInfo& k = K::kInfo;
     const std::string name(k.name);
@@ -21,8 +26,8 @@ int cmd_kernels(int argc, char** argv, int first) {
       std::printf("%s\n", name.c_str());
       return;
     }
-    std::printf("%-24s %2d %6d %8d  %.*s\n%46s%.*s\n", name.c_str(), k.samples, k.coning_order,
-                k.sculling_order, int(k.description.size()), k.description.data(),
+    std::printf("%-24s %2d %6d %8d %7.2f  %.*s\n%55s%.*s\n", name.c_str(), k.samples, k.coning_order,
+                k.sculling_order, k.max_phi, int(k.description.size()), k.description.data(),
                 "source: ", int(k.source.size()), k.source.data());
   });
   return 0;

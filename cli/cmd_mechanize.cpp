@@ -1,11 +1,13 @@
 // strapbench mechanize: one catalogue kernel, scalar path, over an IMU file from an initial state.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "memory.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
 #include "strapbench/io/nav_file.hpp"
@@ -30,12 +32,43 @@ constexpr const char* kHelp =
                     in one sample is always rejected (aliasing)
   --max-accel A     reject samples whose |dvel|/dt exceeds A m/s^2 (default 2000, about 200 g)
   --max-height H    initial heights up to H m (default 100000; the floor is -12000 m)
+  --max-memory GB   refuse an input whose estimated memory exceeds this (default: MemAvailable)
+
+A warning (once, with the count and the first time) when updates rotate by more than the kernel's max|phi|
+(`strapbench kernels`): its algorithms no longer hold to their declared orders there.
 
 Exit codes: 0 done; 1 the navigation went non-finite (the first epoch named, nothing written); 2 bad input.
 
 Output: one line per navigation epoch, the initial one first: time [s], lat, lon [deg], h [m],
 v_N, v_E, v_D [m/s], roll, pitch, yaw [deg], at full precision.
 )";
+
+/// One warning for the updates whose rotation |ϕ| ≈ |ΣΔθ| over their samples exceeds the kernel's bound.
+void warn_beyond_validity(const std::vector<io::ImuRecord>& records,
+                          const std::vector<Increment<double>>& samples, const KernelInfo& info,
+                          std::size_t used) {
+  const std::size_t n = std::size_t(info.samples);
+  std::size_t count = 0, first = 0;
+  double largest = 0.0;
+  for (std::size_t k = 0; k + n <= used; k += n) {
+    Vec3<double> phi = Vec3<double>::zero();
+    for (std::size_t j = k; j < k + n; ++j)
+      phi = phi + samples[j].dtheta;
+    const double x = std::sqrt(norm2(phi));
+    if (x > info.max_phi) {
+      if (count++ == 0)
+        first = k + n - 1;
+      largest = std::max(largest, x);
+    }
+  }
+  if (count)
+    std::fprintf(
+        stderr,
+        "strapbench mechanize: warning: %zu of %zu update(s) rotate by more than %s's max|phi| = %g "
+        "rad (its algorithms' validity, `strapbench kernels`), the first at t = %.17g s, the largest "
+        "%.3g rad; the result is computed, its declared error orders do not hold there\n",
+        count, used / n, std::string(info.name).c_str(), info.max_phi, records[first].t, largest);
+}
 }  // namespace
 
 int cmd_mechanize(int argc, char** argv, int first) {
@@ -54,6 +87,7 @@ int cmd_mechanize(int argc, char** argv, int first) {
   const double max_accel = io::parse_finite(args.get_or("max-accel", "2000"), "--max-accel");
   io::StateBounds bounds;
   bounds.max_h = io::parse_finite(args.get_or("max-height", "100000"), "--max-height");
+  const MemoryLimit limit = MemoryLimit::from(args.get("max-memory"));
   args.finish();
   if (!(max_rate_dps > 0) || !(max_accel > 0) || !(bounds.max_h > bounds.min_h))
     throw io::InputError("--max-rate-dps, --max-accel: must be positive; --max-height: above -12000");
@@ -73,6 +107,20 @@ int cmd_mechanize(int argc, char** argv, int first) {
   read.plausible = true;
   read.max_rate_rad_s = max_rate_dps * M_PI / 180.0;
   read.max_accel_mps2 = max_accel;
+  // Memory before reading: per sample its record, increment, output record and output text (~250 B),
+  // and the file's bytes.
+  const KernelInfo& info = *find_kernel_info(kernel);
+  {
+    std::error_code ec;
+    const double bytes = double(std::filesystem::file_size(imu_path, ec));
+    const double lines = double(count_lines(imu_path));
+    const double per_sample = double(sizeof(io::ImuRecord) + sizeof(Increment<double>)) +
+                              (double(sizeof(io::NavRecord)) + 250.0) / info.samples;
+    require_memory("--imu " + imu_path, (ec ? 0.0 : bytes) + lines * per_sample,
+                   std::to_string(std::size_t(lines)) + " samples, " + std::to_string(int(per_sample)) +
+                       " B each, and the file",
+                   limit, "split the file");
+  }
   const auto records = io::read_imu_file(imu_path, read);
   const auto samples = io::to_increments(records, init.t);
 
@@ -84,6 +132,7 @@ int cmd_mechanize(int argc, char** argv, int first) {
       epochs.push_back(io::to_record(records[last].t, st));
     });
   });
+  warn_beyond_validity(records, samples, info, used);
   if (used < samples.size())
     std::fprintf(stderr,
                  "strapbench mechanize: note: the last %zu sample(s) of %s do not fill a %s update; unused\n",
@@ -99,8 +148,7 @@ int cmd_mechanize(int argc, char** argv, int first) {
         std::fprintf(stderr,
                      "strapbench mechanize: error: the navigation went non-finite at epoch %zu (t = %.17g s, "
                      "after IMU sample %zu of %s): %s = %g; nothing written\n",
-                     k, e.t, k * std::size_t(find_kernel_info(kernel)->samples), imu_path.c_str(), names[f],
-                     fields[f]);
+                     k, e.t, k * std::size_t(info.samples), imu_path.c_str(), names[f], fields[f]);
         return 1;
       }
   }

@@ -2,6 +2,7 @@
 // engine's layout; their error statistics beside the error-state model's P (montecarlo/run.hpp).
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "agree.hpp"
 #include "args.hpp"
 #include "commands.hpp"
+#include "memory.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/montecarlo/run.hpp"
@@ -56,6 +58,13 @@ Progress on standard error.
 Under an MPI launcher (`mpirun -np R strapbench montecarlo ...`, build with STRAPBENCH_MPI) the ranks share
 the vehicles in whole blocks; rank 0 writes the files. The same bits as one process.
   --no-plot        skip the plot
+  --max-memory GB  refuse a run whose estimated memory exceeds this (default: MemAvailable): ~700 B per
+                   vehicle, ~600 B per IMU sample (the truth), ~4 kB per output time
+
+Memory is bounded by the vehicles, the samples and the output times: no per-vehicle history is kept (each
+output time's statistics are reduced from the states as they are). Exit codes: 0 done (whatever the test's
+outcome, in summary.txt); 1 a vehicle's navigation or a statistic went non-finite (the first output time
+and field named, nothing written); 2 bad input.
 )";
 
 std::uint64_t whole(const std::string& text, const char* what, std::uint64_t lo) {
@@ -115,9 +124,16 @@ int cmd_montecarlo(int argc, char** argv, int first) {
     opt.threads = int(whole(args.get_or("threads", "1"), "--threads", 1));
     opt.vehicle_block = whole(args.get_or("vehicle-block", "1024"), "--vehicle-block", 8);
     no_plot = args.flag("no-plot");
+    const MemoryLimit limit = MemoryLimit::from(args.get("max-memory"));
     args.finish();
     opt.grade = sensors::load_imu_grade(grade, "--imu-errors");
     montecarlo::check(opt);
+    const double samples = std::floor(opt.duration * opt.rate),
+                 outputs = std::floor(opt.duration / opt.every) + 1;
+    const double mine = std::ceil(double(opt.n) / parallel::size());
+    require_memory("--n " + std::to_string(opt.n), mine * 700.0 + samples * 600.0 + outputs * 4000.0,
+                   "700 B per vehicle, 600 B per IMU sample, 4 kB per output time", limit,
+                   "fewer vehicles per rank (--n, or more MPI ranks)");
     if (parallel::root()) {
       std::error_code ec;
       fs::create_directories(out, ec);
@@ -130,6 +146,22 @@ int cmd_montecarlo(int argc, char** argv, int first) {
   const montecarlo::Result r = montecarlo::run(opt);
   if (!parallel::root())
     return 0;
+  // The statistics leave out no vehicle: one that went non-finite makes the run's result meaningless.
+  for (std::size_t k = 0; k < r.t.size(); ++k) {
+    std::string what;
+    for (int j = 0; j < 9 && what.empty(); ++j)
+      if (!std::isfinite(r.mean[k][std::size_t(j)]) || !std::isfinite(r.cov_mc[k][std::size_t(10 * j)]))
+        what = std::string(montecarlo::kComponents[j]) +
+               (std::isfinite(r.mean[k][std::size_t(j)]) ? " variance" : " mean");
+    if (r.nonfinite[k] == 0 && what.empty())
+      continue;
+    std::fprintf(stderr,
+                 "strapbench montecarlo: error: the navigation went non-finite by output time t = %.17g s "
+                 "(output %zu): %llu of %zu vehicle(s) non-finite%s%s; nothing written\n",
+                 r.t[k], k, (unsigned long long)r.nonfinite[k], opt.n, what.empty() ? "" : ", first field ",
+                 what.c_str());
+    return 1;
+  }
   std::string json = montecarlo::result_json(opt, r);
   json.insert(2, "  \"cpu\": \"" + cpu_name() + "\",\n");
   io::write_file_atomic((fs::path(out) / "montecarlo.json").string(), json);

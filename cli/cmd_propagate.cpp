@@ -2,6 +2,7 @@
 // (structure of arrays, AVX-512 packs, OpenMP threads). Same kernel source as `mechanize`.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -14,6 +15,7 @@
 #include "agree.hpp"
 #include "args.hpp"
 #include "commands.hpp"
+#include "memory.hpp"
 #include "strapbench/batch/vehicle_batch.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
@@ -37,18 +39,26 @@ constexpr const char* kHelp =
   --threads T        OpenMP threads; 0 (the default): OMP_NUM_THREADS, or every core
   --order ORDER      vehicle (default): each pack of 8 runs a block of epochs with its state in registers;
                      epoch: every vehicle advances one epoch at a time (what an on-line filter does)
-  --block E          epochs per block in vehicle order without --out (default 256; memory N*E*56 bytes)
-  --out DIR          write DIR/vehicle_<i>.nav for every vehicle (every --every-th epoch, the initial first)
-  --every K          with --out: output every K-th epoch (default 1); vehicle order runs K epochs per block
+  --block E          epochs per block in vehicle order (default 256; memory N*E*56 bytes per sample);
+                     blocks also end at every output epoch
+  --out DIR          write DIR/vehicle_<i>.nav for every vehicle (every --every-th epoch, the initial first),
+                     buffered (at most 2^20 records) and appended as the run goes, renamed when it ends
+  --out-file FILE    one file instead: per output epoch one line per vehicle (vehicle order), written as
+                     each output epoch is reached, renamed into place when the run ends (one process only)
+  --every K          with --out or --out-file: output every K-th epoch (default 1)
   --max-gap X        reject IMU intervals longer than X times the median interval (default 5)
+  --max-rate-dps W   reject IMU samples whose |dtheta|/dt exceeds W deg/s (default 10000); |dtheta| >= pi
+                     in one sample is always rejected (aliasing)
+  --max-accel A      reject IMU samples whose |dvel|/dt exceeds A m/s^2 (default 2000, about 200 g)
   --timing           print the propagation rate (vehicle-steps per second) on standard error
   --vehicle-block V  vehicles per block of the decomposition over MPI ranks (default 1024; no effect on
                      the result)
   --max-memory GB    refuse a run whose estimated memory exceeds this (default: the machine's MemAvailable)
 
-Output without --out: the final state of every vehicle, one line each in vehicle order (navigation file
-columns). Vehicles whose state became NaN or infinite are listed on standard error (exit code 1); the
-others are unaffected by them.
+Output without --out or --out-file: the final state of every vehicle, one line each in vehicle order
+(navigation file columns). Vehicles whose state became NaN or infinite are listed on standard error with
+the first one's epoch (the end of the block where it was found) and field (exit code 1); the others are
+unaffected by them. Their --out files are not written; nor is an --out-file that would hold them.
 
 Under an MPI launcher (`mpirun -np R strapbench propagate ...`, build with STRAPBENCH_MPI) the ranks share
 the vehicles in whole blocks of --vehicle-block; each rank reads the shared IMU file or its own vehicles'
@@ -62,45 +72,88 @@ struct Vehicle {
   std::vector<Increment<double>> samples;  ///< empty when the IMU stream is shared
 };
 
-/// MemAvailable of /proc/meminfo [bytes]; infinity when it cannot be read (then nothing is refused).
-double available_memory_bytes() {
-  std::FILE* f = std::fopen("/proc/meminfo", "r");
-  if (!f)
-    return std::numeric_limits<double>::infinity();
-  char line[256];
-  double kb = -1;
-  while (std::fgets(line, sizeof line, f))
-    if (std::sscanf(line, "MemAvailable: %lf kB", &kb) == 1)
-      break;
-  std::fclose(f);
-  return kb > 0 ? kb * 1024.0 : std::numeric_limits<double>::infinity();
+/// Refuses, before anything is allocated, a run whose memory would exceed the limit: per vehicle its initial
+/// record, its state rows in the engine and a copy, a block of increments and its IMU stream (per-vehicle
+/// files), plus the shared IMU stream and the --out buffer. With MPI ranks, `n_total` is the run's vehicles
+/// and `mine` this rank's (the memory is this machine's).
+void check_memory(std::size_t n_total, std::size_t mine, int samples, std::size_t block, double imu_samples,
+                  bool shared, double buffer, const MemoryLimit& limit) {
+  const std::size_t n = mine;
+  const double per_sample = double(sizeof(io::ImuRecord) + sizeof(Increment<double>));
+  const double fixed = double(sizeof(io::NavRecord)) +
+                       2.0 * 8.0 * double(batch::field_count<NavState<double>>() + 1) +
+                       (shared ? 0.0 : per_sample * imu_samples / std::max<double>(1.0, double(n)));
+  const double per_epoch = 8.0 * samples * double(batch::field_count<Increment<double>>());
+  const double once = (shared ? per_sample * imu_samples : 0.0) + buffer;
+  const double need = once + double(n) * (fixed + per_epoch * double(block));
+  char detail[200];
+  std::snprintf(detail, sizeof detail, "%s%.0f B per vehicle, and %.0f B per epoch of --block %zu",
+                n == n_total ? "" : ("this rank's " + std::to_string(n) + " vehicles; ").c_str(), fixed,
+                per_epoch, block);
+  const double fit = ((limit.bytes - once) / double(n) - fixed) / per_epoch;
+  require_memory("--n " + std::to_string(n_total), need, detail, limit,
+                 fit >= 1 ? "--block " + std::to_string(std::size_t(fit)) + " would fit"
+                          : "no --block fits: fewer vehicles per run");
 }
 
-/// Refuses, before anything is allocated, a run of n vehicles whose memory would exceed `limit` bytes:
-/// per vehicle its initial record, its state rows in the engine and a copy, and a block of increments.
-/// With MPI ranks, `n` is the run's vehicles and `mine` this rank's (the memory is this machine's).
-void check_memory(std::size_t n_total, std::size_t mine, int samples, std::size_t block, double limit,
-                  bool asked) {
-  const std::size_t n = mine;
-  const double fixed =
-      double(sizeof(io::NavRecord)) + 2.0 * 8.0 * double(batch::field_count<NavState<double>>() + 1);
-  const double per_epoch = 8.0 * samples * double(batch::field_count<Increment<double>>());
-  const double need = double(n) * (fixed + per_epoch * double(block));
-  if (need <= limit)
-    return;
-  char buf[400];
-  const double fit = (limit / double(n) - fixed) / per_epoch;
-  std::snprintf(
-      buf, sizeof buf,
-      "--n %zu: the run needs about %.3g GB%s (%.0f B per vehicle, and %.0f B per epoch of --block %zu), "
-      "more than the %.3g GB %s; %s",
-      n_total, need * 1e-9,
-      n == n_total ? "" : (" for this rank's " + std::to_string(n) + " vehicles").c_str(), fixed, per_epoch,
-      block, limit * 1e-9, asked ? "of --max-memory" : "available (MemAvailable)",
-      fit >= 1 ? ("--block " + std::to_string(std::size_t(fit)) + " would fit").c_str()
-               : "no --block fits: fewer vehicles per run");
-  throw io::InputError(buf);
+/// The first field of a record that is not finite ("" when all are), for the non-finite report.
+std::string nonfinite_field(const io::NavRecord& r) {
+  const double v[] = {r.lat_deg, r.lon_deg, r.h, r.v_N, r.v_E, r.v_D, r.roll_deg, r.pitch_deg, r.yaw_deg};
+  const char* names[] = {"lat", "lon", "h", "vN", "vE", "vD", "roll", "pitch", "yaw"};
+  for (int f = 0; f < 9; ++f)
+    if (!std::isfinite(v[f])) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%s = %g", names[f], v[f]);
+      return buf;
+    }
+  return "its history (the next update's input)";
 }
+
+/// --out: every vehicle's track, buffered and appended to DIR/vehicle_<i>.nav.tmp when the buffer holds
+/// kBufferRecords records, so that memory stays bounded whatever the epochs; renamed when the run ends.
+class TrackWriter {
+ public:
+  static constexpr std::size_t kBufferRecords = std::size_t(1) << 20;  // 80 MB of records
+  TrackWriter(std::string dir, std::size_t first, std::size_t n)
+      : dir_(std::move(dir)), first_(first), buf_(n) {}
+  void add(std::size_t i, const io::NavRecord& r) {
+    buf_[i].push_back(r);
+    if (++held_ >= kBufferRecords)
+      flush();
+  }
+  void flush() {
+    for (std::size_t i = 0; i < buf_.size(); ++i) {
+      if (buf_[i].empty())
+        continue;
+      const std::string tmp = path(i) + ".tmp";
+      std::FILE* f = std::fopen(tmp.c_str(), started_ ? "ab" : "wb");
+      const std::string text = io::format_nav(buf_[i]);
+      if (!f || std::fwrite(text.data(), 1, text.size(), f) != text.size() || std::fclose(f) != 0)
+        throw io::InputError(io::where(path(i), 0, "cannot write"));
+      buf_[i].clear();
+      buf_[i].shrink_to_fit();
+    }
+    held_ = 0;
+    started_ = true;
+  }
+  /// Renames the finite vehicles' files into place; removes the others' (nothing half-done).
+  void finish(const std::vector<bool>& bad) {
+    flush();
+    for (std::size_t i = 0; i < buf_.size(); ++i) {
+      const std::string tmp = path(i) + ".tmp";
+      if (bad[i] ? std::remove(tmp.c_str()) != 0 : std::rename(tmp.c_str(), path(i).c_str()) != 0)
+        throw io::InputError(io::where(path(i), 0, "cannot replace"));
+    }
+  }
+
+ private:
+  std::string path(std::size_t i) const { return dir_ + "/vehicle_" + std::to_string(first_ + i) + ".nav"; }
+  std::string dir_;
+  std::size_t first_;
+  std::vector<std::vector<io::NavRecord>> buf_;
+  std::size_t held_ = 0;
+  bool started_ = false;
+};
 
 std::string expand(const std::string& pattern, std::size_t i) {
   const auto at = pattern.find("{}");
@@ -110,14 +163,16 @@ std::string expand(const std::string& pattern, std::size_t i) {
 }
 
 /// This rank's vehicles, `first` … `first + inits.size() − 1` of the run, through kernel K; per-vehicle files
-/// written here, the final states and the non-finite vehicles gathered to rank 0 in vehicle order.
+/// written here (or one --out-file, one process), the final states and the non-finite vehicles gathered to
+/// rank 0 in vehicle order. Output is streamed: per output epoch (--out-file) or per buffer (--out).
 /// Collective.
 template <class K>
 int propagate(std::size_t n_total, std::size_t first, const std::vector<io::NavRecord>& inits,
               const std::vector<std::vector<io::ImuRecord>>& imu,
               const std::vector<std::vector<Increment<double>>>& incs, bool shared, batch::Order order,
-              int threads, std::size_t block, const std::optional<std::string>& out, std::size_t every,
-              bool timing, const std::string& kernel) {
+              int threads, std::size_t block, const std::optional<std::string>& out,
+              const std::optional<std::string>& out_file, std::size_t every, bool timing,
+              const std::string& kernel) {
   constexpr std::size_t S = K::kSamples;
   const std::size_t n = inits.size();
   std::size_t local_samples = std::numeric_limits<std::uint64_t>::max();
@@ -138,17 +193,51 @@ int propagate(std::size_t n_total, std::size_t first, const std::vector<io::NavR
     states.push_back(io::to_state(r));
   batch::VehicleBatch<K> b(states, {.threads = threads});
 
-  std::vector<std::vector<io::NavRecord>> tracks(out ? n : 0);
-  for (std::size_t i = 0; out && i < n; ++i)
-    tracks[i].push_back(inits[i]);
-  const std::size_t chunk = out ? every : std::max<std::size_t>(1, block);
+  const bool tracks = out || out_file;
+  std::optional<TrackWriter> writer;
+  if (out) {
+    writer.emplace(*out, first, n);
+    for (std::size_t i = 0; i < n; ++i)
+      writer->add(i, inits[i]);
+  }
+  std::FILE* stream = nullptr;
+  const std::string stream_tmp = out_file ? *out_file + ".tmp" : "";
+  auto write_epoch = [&](auto&& time_of) {  // --out-file: one line per vehicle, vehicle order
+    std::vector<io::NavRecord> recs(n);
+    for (std::size_t i = 0; i < n; ++i)
+      recs[i] = time_of(i);
+    std::string text = io::format_nav(recs);
+    if (std::ftell(stream) > 0 && !text.empty() && text[0] == '#')
+      text.erase(0, text.find('\n') + 1);  // the column header once, at the top
+    if (std::fwrite(text.data(), 1, text.size(), stream) != text.size())
+      throw io::InputError(io::where(*out_file, 0, "write failed"));
+  };
+  if (out_file) {
+    stream = std::fopen(stream_tmp.c_str(), "wb");
+    if (!stream)
+      throw io::InputError(io::where(*out_file, 0, "cannot write"));
+    write_epoch([&](std::size_t i) { return inits[i]; });
+  }
+  // Blocks end at every output epoch and hold at most --block epochs: the memory is that of one block.
+  const std::size_t chunk = std::max<std::size_t>(1, block);
+  const std::size_t stride = tracks ? every : epochs;
+  // The first vehicle found non-finite: at the end of the block where the engine's record shows it.
+  std::size_t known_bad = b.nonfinite_count(), bad_epoch = 0, bad_vehicle = 0;
+  std::string bad_what;
+  bool bad_found = known_bad > 0;
+  if (bad_found) {
+    const auto flags = b.nonfinite();
+    bad_vehicle = std::size_t(std::find(flags.begin(), flags.end(), true) - flags.begin());
+    bad_what = nonfinite_field(inits[bad_vehicle]);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   double busy = 0.0;
   batch::IncrementBlock in;
-  for (std::size_t e0 = 0; n > 0 && e0 < epochs; e0 += chunk) {
-    const std::size_t ne = std::min(chunk, epochs - e0);
+  for (std::size_t e0 = 0; n > 0 && e0 < epochs;) {
+    const std::size_t next_output = std::min(epochs, (e0 / stride + 1) * stride);
+    const std::size_t ne = std::min(chunk, next_output - e0);
     if (in.epochs() != ne)
-      in = b.make_increments(ne);  // one block, reused: allocated at most twice
+      in = b.make_increments(ne);  // one block, reused: allocated at most three times
     for (std::size_t k = 0; k < ne * S; ++k) {
       if (shared) {
         in.set_all(k, incs[0][e0 * S + k]);
@@ -160,10 +249,22 @@ int propagate(std::size_t n_total, std::size_t first, const std::vector<io::NavR
     const auto s0 = std::chrono::steady_clock::now();
     b.run(in, order);
     busy += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
-    if (out) {
-      const std::size_t last = (e0 + ne) * S - 1;  // the sample that closes this output epoch
-      for (std::size_t i = 0; i < n; ++i)
-        tracks[i].push_back(io::to_record(imu[shared ? 0 : i][last].t, b.state(i)));
+    e0 += ne;
+    const std::size_t last = e0 * S - 1;  // the sample that closes this block
+    if (!bad_found && b.nonfinite_count() > known_bad) {
+      const auto flags = b.nonfinite();
+      bad_found = true;
+      bad_epoch = e0;
+      bad_vehicle = std::size_t(std::find(flags.begin(), flags.end(), true) - flags.begin());
+      bad_what = nonfinite_field(io::to_record(imu[shared ? 0 : bad_vehicle][last].t, b.state(bad_vehicle)));
+    }
+    if (tracks && (e0 % every == 0 || e0 == epochs)) {
+      auto rec = [&](std::size_t i) { return io::to_record(imu[shared ? 0 : i][last].t, b.state(i)); };
+      if (writer)
+        for (std::size_t i = 0; i < n; ++i)
+          writer->add(i, rec(i));
+      if (stream)
+        write_epoch(rec);
     }
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -175,17 +276,22 @@ int propagate(std::size_t n_total, std::size_t first, const std::vector<io::NavR
                                                    : std::to_string(b.thread_count()) + " thread(s)";
     std::fprintf(stderr,
                  "strapbench propagate: %s, %zu vehicles x %zu epochs on %s, %s order: %.3g vehicle-steps/s "
-                 "in the engine (%.3g s), %.3g s with filling the blocks\n",
+                 "in the engine (%.3g s), %.3g s with filling the blocks%s\n",
                  kernel.c_str(), n_total, epochs, where.c_str(),
                  order == batch::Order::vehicle_major ? "vehicle" : "epoch",
-                 double(n_total) * double(epochs) / busy, busy, total_max);
+                 double(n_total) * double(epochs) / busy, busy, total_max, tracks ? " and writing" : "");
   }
 
-  if (out) {
-    for (std::size_t i = 0; i < n; ++i)
-      io::write_file_atomic(*out + "/vehicle_" + std::to_string(first + i) + ".nav",
-                            io::format_nav(tracks[i]));
-  } else {
+  const std::vector<bool> bad_mine = b.nonfinite();
+  if (writer)
+    writer->finish(bad_mine);
+  if (stream) {
+    const bool ok = std::fclose(stream) == 0;
+    if (!ok || bad_found ? std::remove(stream_tmp.c_str()) != 0 || !ok
+                         : std::rename(stream_tmp.c_str(), out_file->c_str()) != 0)
+      throw io::InputError(io::where(*out_file, 0, "cannot write"));
+  }
+  if (!tracks) {
     constexpr std::size_t kRecord = sizeof(io::NavRecord) / sizeof(double);
     static_assert(sizeof(io::NavRecord) == kRecord * sizeof(double), "a record is its doubles");
     std::vector<double> mine(n * kRecord);
@@ -201,20 +307,36 @@ int propagate(std::size_t n_total, std::size_t first, const std::vector<io::NavR
     if (parallel::root())
       std::fputs(io::format_nav(finals).c_str(), stdout);
   }
-  const std::vector<bool> bad_mine = b.nonfinite();
   std::vector<std::uint8_t> flags(n);
   for (std::size_t i = 0; i < n; ++i)
     flags[i] = bad_mine[i];
   const std::vector<std::uint8_t> bad = parallel::gather(flags, false);
   const std::uint64_t count = parallel::sum(std::uint64_t(std::count(flags.begin(), flags.end(), 1)));
+  // Each rank's first non-finite vehicle (epoch, global index), to rank 0: the run's earliest is named.
+  const double first_mine[2] = {bad_found ? double(bad_epoch) : -1.0, double(first + bad_vehicle)};
+  const std::vector<double> firsts = parallel::gather(first_mine, false);
+  std::size_t pick = firsts.size();
+  for (std::size_t r = 0; r + 1 < firsts.size(); r += 2)
+    if (firsts[r] >= 0 && (pick == firsts.size() || firsts[r] < firsts[pick]))
+      pick = r;
   if (count && parallel::root()) {
     std::string list;
     std::size_t listed = 0;
     for (std::size_t i = 0; i < bad.size() && listed < 20; ++i)
       if (bad[i])
         list += (listed++ ? ", " : "") + std::to_string(i);
-    std::fprintf(stderr, "strapbench propagate: %llu vehicle(s) became non-finite: %s%s\n",
-                 (unsigned long long)count, list.c_str(), count > 20 ? ", ..." : "");
+    std::string where;
+    if (pick < firsts.size()) {
+      const std::size_t e = std::size_t(firsts[pick]), v = std::size_t(firsts[pick + 1]);
+      where = e == 0 ? "; vehicle " + std::to_string(v) + " from its initial state (" + bad_what + ")"
+                     : "; the first, vehicle " + std::to_string(v) + ", found at the end of epoch " +
+                           std::to_string(e) + (firsts.size() == 2 ? " (" + bad_what + ")" : "");
+    }
+    std::fprintf(stderr, "strapbench propagate: %llu vehicle(s) became non-finite: %s%s%s%s\n",
+                 (unsigned long long)count, list.c_str(), count > 20 ? ", ..." : "", where.c_str(),
+                 out        ? "; their --out files not written"
+                 : out_file ? "; --out-file not written"
+                            : "");
   }
   return count ? 1 : 0;
 }
@@ -230,7 +352,7 @@ int cmd_propagate(int argc, char** argv, int first) {
     return 0;
   }
   std::string kernel;
-  std::optional<std::string> out;
+  std::optional<std::string> out, out_file;
   batch::Order order = batch::Order::vehicle_major;
   int threads = 0;
   std::size_t block = 0, every = 0, n_total = 0;
@@ -249,15 +371,29 @@ int cmd_propagate(int argc, char** argv, int first) {
     const auto imu_shared = args.get("imu");
     const auto imu_each = args.get("imu-each");
     out = args.get("out");
+    out_file = args.get("out-file");
     const std::string order_text = args.get_or("order", "vehicle");
     const double threads_d = io::parse_finite(args.get_or("threads", "0"), "--threads");
     const double block_d = io::parse_finite(args.get_or("block", "256"), "--block");
     const double every_d = io::parse_finite(args.get_or("every", "1"), "--every");
     const double vblock_d = io::parse_finite(args.get_or("vehicle-block", "1024"), "--vehicle-block");
     const double max_gap = io::parse_finite(args.get_or("max-gap", "5"), "--max-gap");
+    const double max_rate_dps = io::parse_finite(args.get_or("max-rate-dps", "10000"), "--max-rate-dps");
+    const double max_accel = io::parse_finite(args.get_or("max-accel", "2000"), "--max-accel");
     timing = args.flag("timing");
-    const auto max_memory_text = args.get("max-memory");
+    const MemoryLimit limit = MemoryLimit::from(args.get("max-memory"));
     args.finish();
+    if (!(max_rate_dps > 0) || !(max_accel > 0))
+      throw io::InputError("--max-rate-dps, --max-accel: must be positive");
+    if (out && out_file)
+      throw io::InputError("give at most one of --out, --out-file");
+    if (out_file && parallel::size() > 1)
+      throw io::InputError("--out-file: one process only (under mpirun use --out DIR)");
+    io::ImuReadOptions read;
+    read.max_gap = max_gap;
+    read.plausible = true;
+    read.max_rate_rad_s = max_rate_dps * M_PI / 180.0;
+    read.max_accel_mps2 = max_accel;
 
     if (init_text.has_value() == init_file.has_value())
       throw io::InputError("give exactly one of --init, --init-file");
@@ -282,14 +418,23 @@ int cmd_propagate(int argc, char** argv, int first) {
     if (out && !std::filesystem::is_directory(*out))
       throw io::InputError("--out: '" + *out + "' is not a directory");
 
+    // Memory before anything in proportion to the run is allocated: the IMU streams' lines counted (the
+    // first vehicle's file for every one of --n copies), the engine's rows and blocks, the output buffers.
+    shared = imu_shared.has_value();
+    const std::size_t block_used = (out || out_file) ? std::min(block, every) : block;
+    auto memory_check = [&](double imu_samples) {
+      const double buffer = out        ? double(TrackWriter::kBufferRecords) * (sizeof(io::NavRecord) + 250.0)
+                            : out_file ? double(mine.size()) * (sizeof(io::NavRecord) + 250.0)
+                                       : 0.0;
+      check_memory(n_total, mine.size(), find_kernel_info(kernel)->samples, block_used, imu_samples, shared,
+                   buffer, limit);
+    };
     double t0 = 0.0;  // the run's first vehicle's time
     if (init_text) {
       n_total = whole(io::parse_finite(n_text.value_or("1"), "--n"), 1, "--n");
       mine = parallel::owned(n_total, vehicle_block, parallel::rank(), parallel::size());
-      const double limit = max_memory_text ? io::parse_finite(*max_memory_text, "--max-memory") * 1e9
-                                           : available_memory_bytes();
-      check_memory(n_total, mine.size(), find_kernel_info(kernel)->samples, block, limit,
-                   max_memory_text.has_value());
+      memory_check(shared ? double(count_lines(*imu_shared))
+                          : double(count_lines(expand(*imu_each, mine.first))) * double(mine.size()));
       const io::NavRecord init = io::parse_nav_record(*init_text, "--init");
       io::check_plausible(init, "--init");
       inits.assign(mine.size(), init);
@@ -304,21 +449,30 @@ int cmd_propagate(int argc, char** argv, int first) {
       t0 = all[0].t;
       mine = parallel::owned(n_total, vehicle_block, parallel::rank(), parallel::size());
       inits.assign(all.begin() + std::ptrdiff_t(mine.first), all.begin() + std::ptrdiff_t(mine.last));
+      if (shared)
+        memory_check(double(count_lines(*imu_shared)));
       if (imu_shared)
         for (const auto& r : all)
           if (r.t != all[0].t)
             throw io::InputError("--imu: a shared IMU file needs every initial state at the same time");
     }
+    if (imu_each && init_file) {  // exact: every vehicle's file counted
+      double imu_samples = 0;
+      for (std::size_t i = 0; i < inits.size(); ++i)
+        imu_samples += double(count_lines(expand(*imu_each, mine.first + i)));
+      memory_check(imu_samples);
+    }
     // One shared stream (its first interval starts at the first vehicle's time), read by every rank, or
     // one stream per vehicle, read by the rank that owns it.
-    shared = imu_shared.has_value();
     if (imu_shared) {
-      imu.push_back(io::read_imu_file(*imu_shared, {t0, max_gap}));
+      read.t0 = t0;
+      imu.push_back(io::read_imu_file(*imu_shared, read));
       incs.push_back(io::to_increments(imu[0], t0));
     } else {
       for (std::size_t i = 0; i < inits.size(); ++i) {
         const std::string path = expand(*imu_each, mine.first + i);
-        imu.push_back(io::read_imu_file(path, {inits[i].t, max_gap}));
+        read.t0 = inits[i].t;
+        imu.push_back(io::read_imu_file(path, read));
         incs.push_back(io::to_increments(imu.back(), inits[i].t));
       }
     }
@@ -326,8 +480,8 @@ int cmd_propagate(int argc, char** argv, int first) {
   });
   int rc = 0;
   with_kernel(kernel, [&]<class K>() {
-    rc = propagate<K>(n_total, mine.first, inits, imu, incs, shared, order, threads, block, out, every,
-                      timing, kernel);
+    rc = propagate<K>(n_total, mine.first, inits, imu, incs, shared, order, threads, block, out, out_file,
+                      every, timing, kernel);
   });
   return rc;
 }

@@ -1,11 +1,14 @@
 // strapbench reference: exact reference trajectories (IMU increments and truth) of analytic motions.
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "memory.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/reference/catalogue.hpp"
@@ -38,6 +41,10 @@ Writes the exact, error-free output of an ideal IMU on an analytic motion:
                        file of `name = value` lines (sensors/README.md)
   --seed S             the random generator's seed, 0 to 2^64-1 (required with --imu-errors)
   --vehicle I          which vehicle's draw (default 0)
+  --max-memory GB      refuse a run whose estimated memory exceeds this (default: MemAvailable)
+
+Exit codes: 0 written; 1 the motion's values went non-finite (its parameters overflow the arithmetic: the
+first sample and field named, nothing written); 2 bad input.
 )";
 
 std::uint64_t parse_whole(const std::string& text, const char* what) {
@@ -62,6 +69,39 @@ int list() {
   }
   return 0;
 }
+/// "went non-finite at <what> sample k (t = …): field = value" for the first such increment, "" if none.
+std::string first_nonfinite(const std::vector<io::ImuRecord>& imu, const char* what) {
+  const char* names[] = {"dtheta_x", "dtheta_y", "dtheta_z", "dvel_x", "dvel_y", "dvel_z"};
+  char buf[200];
+  for (std::size_t k = 0; k < imu.size(); ++k) {
+    const io::ImuRecord& m = imu[k];
+    const double w[] = {m.dtheta.x, m.dtheta.y, m.dtheta.z, m.dvel.x, m.dvel.y, m.dvel.z};
+    for (int f = 0; f < 6; ++f)
+      if (!std::isfinite(w[f])) {
+        std::snprintf(buf, sizeof buf, "went non-finite at %s sample %zu (line %zu, t = %.17g s): %s = %g",
+                      what, k + 1, k + 2, m.t, names[f], w[f]);
+        return buf;
+      }
+  }
+  return "";
+}
+
+/// The same for the truth's epochs.
+std::string first_nonfinite(const std::vector<io::NavRecord>& truth) {
+  const char* names[] = {"lat", "lon", "h", "vN", "vE", "vD", "roll", "pitch", "yaw"};
+  char buf[200];
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    const io::NavRecord& r = truth[k];
+    const double v[] = {r.lat_deg, r.lon_deg, r.h, r.v_N, r.v_E, r.v_D, r.roll_deg, r.pitch_deg, r.yaw_deg};
+    for (int f = 0; f < 9; ++f)
+      if (!std::isfinite(v[f])) {
+        std::snprintf(buf, sizeof buf, "went non-finite at truth epoch %zu (t = %.17g s): %s = %g", k, r.t,
+                      names[f], v[f]);
+        return buf;
+      }
+  }
+  return "";
+}
 }  // namespace
 
 int cmd_reference(int argc, char** argv, int first) {
@@ -84,6 +124,7 @@ int cmd_reference(int argc, char** argv, int first) {
   const auto imu_errors = args.get("imu-errors");
   const auto seed_text = args.get("seed");
   const auto vehicle_text = args.get("vehicle");
+  const MemoryLimit limit = MemoryLimit::from(args.get("max-memory"));
   args.finish();
   if (!imu_errors && (seed_text || vehicle_text))
     throw io::InputError(std::string(seed_text ? "--seed" : "--vehicle") + ": only with --imu-errors");
@@ -103,16 +144,39 @@ int cmd_reference(int argc, char** argv, int first) {
   reference::GenerateOptions opt;
   opt.rate = rate ? io::parse_finite(*rate, "--rate") : 1000.0;
   opt.duration = duration ? io::parse_finite(*duration, "--duration") : motion.default_duration;
-  reference::sample_count(opt.rate, opt.duration);  // range checks before any work
+  const long count = reference::sample_count(opt.rate, opt.duration);  // range checks before any work
+  // Per sample: the IMU and truth records and their text (~170 and ~250 B), and the corrupted copy.
+  const double per_sample = double(sizeof(io::ImuRecord) + sizeof(io::NavRecord)) + 420.0 +
+                            (grade ? double(sizeof(io::ImuRecord)) + 170.0 : 0.0);
+  char what[100];
+  std::snprintf(what, sizeof what, "--rate %g --duration %g", opt.rate, opt.duration);
+  require_memory(what, double(count) * per_sample,
+                 std::to_string(count) + " samples, " + std::to_string(int(per_sample)) + " B each", limit,
+                 "a shorter --duration or a lower --rate");
 
   const reference::ReferenceData data = reference::generate(*trajectory, opt);
+  std::string bad = first_nonfinite(data.imu, "IMU");
+  if (bad.empty())
+    bad = first_nonfinite(data.truth);
+  if (!bad.empty()) {
+    std::fprintf(stderr, "strapbench reference: error: %s %s; nothing written\n", motion.name.c_str(),
+                 bad.c_str());
+    return 1;
+  }
   if (grade) {
     if (data.imu.size() >= sensors::kConstantsSample)
       throw io::InputError("--imu-errors: at most 2^32 - 1 samples");
     reference::ExtraOutput extra;
     extra.file = "imu_corrupted.txt";
-    extra.content = io::format_imu(
-        sensors::corrupt_records(data.imu, opt.t0, 1.0 / opt.rate, grade->spec, seed, vehicle));
+    const std::vector<io::ImuRecord> corrupted =
+        sensors::corrupt_records(data.imu, opt.t0, 1.0 / opt.rate, grade->spec, seed, vehicle);
+    if (const std::string e = first_nonfinite(corrupted, "the corrupted IMU's"); !e.empty()) {
+      std::fprintf(stderr,
+                   "strapbench reference: error: --imu-errors %s: vehicle %llu's draw %s; nothing written\n",
+                   imu_errors->c_str(), (unsigned long long)vehicle, e.c_str());
+      return 1;
+    }
+    extra.content = io::format_imu(corrupted);
     extra.json = "\"imu_errors\": {\"file\": \"imu_corrupted.txt\", \"seed\": " + std::to_string(seed) +
                  ", \"vehicle\": " + std::to_string(vehicle) +
                  ", \"model\": \"NOTES.md section 3, sensors/imu_error.hpp; Philox4x32-10 keyed (seed, "

@@ -137,15 +137,27 @@ TEST_F(Propagate, AVehicleGoingNonFiniteIsReportedAndDisturbsNoOther) {
   const std::string base = "propagate --init-file " + path("init.nav") + " --imu-each " + path("imu_{}.txt");
   const Result clean = run(base);
   ASSERT_EQ(clean.code, 0) << clean.err;
-  // Vehicle 9 (in the tail pack) turns by 1e200 rad in one sample: finite in the file, so the reader takes
-  // it, but its rotation vector's square overflows.
-  std::string text = slurp(path("imu_9.txt"));
-  const auto at = text.find('\n', text.find('\n') + 1) + 1;  // the third line
-  const auto end = text.find('\n', at);
-  text.replace(at, end - at, "0.03 1e200 0 0 0 0 -0.098");
-  write("imu_9.txt", text);
+  // Vehicle 9 (in the tail pack) is pushed by 1e306 m/s per sample from its third sample on: each sample
+  // passes a bound widened to --max-accel 1.7e308 (|dtheta| = 1e200 would be refused as aliasing, exit 2:
+  // edges_test), but the accumulated velocity overflows.
+  std::string text = slurp(path("imu_9.txt")), pushed;
+  char line[256];
+  int k = 0;
+  for (std::size_t at = 0; at < text.size(); ++k) {
+    const std::size_t end = text.find('\n', at);
+    double f[7];
+    std::sscanf(text.substr(at, end - at).c_str(), "%lf %lf %lf %lf %lf %lf %lf", &f[0], &f[1], &f[2], &f[3],
+                &f[4], &f[5], &f[6]);
+    if (k >= 2)
+      f[4] = 1e306;
+    std::snprintf(line, sizeof line, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", f[0], f[1], f[2], f[3],
+                  f[4], f[5], f[6]);
+    pushed += line;
+    at = end + 1;
+  }
+  write("imu_9.txt", pushed);
   for (const char* opts : {"--threads 1", "--threads 2 --order epoch"}) {
-    const Result r = run(base + " " + opts);
+    const Result r = run(base + " --max-accel 1.7e308 " + opts);
     EXPECT_EQ(r.code, 1) << opts;
     EXPECT_NE(r.err.find("1 vehicle(s) became non-finite: 9"), std::string::npos) << opts << ": " << r.err;
     // The record of the bad vehicle holds NaN, which the navigation reader rightly refuses: compare lines.

@@ -6,7 +6,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
+#include <numbers>
 #include <set>
 #include <span>
 #include <string>
@@ -14,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "strapbench/attitude/rotvec_quat.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 #include "test_support.hpp"
 
@@ -61,6 +64,30 @@ TEST(Catalogue, MetadataIsComplete) {
     }
   });
   EXPECT_EQ(find_kernel_info("no-such-kernel"), nullptr);
+}
+
+// kernels/validity.hpp: each family's bound is where the algorithm's first dropped term reaches 10% of its
+// kept one (or its error 10% off its stated leading term), computed here from the algorithms themselves.
+TEST(Catalogue, ValidityBoundsAreWhereTheLeadingErrorTermStopsDominating) {
+  auto angle = [](const Quat<double>& q) { return 2.0 * std::atan2(std::abs(q.x), q.w); };
+  const double x2 = validity::kQuatSeries2, x4 = validity::kQuatSeries4;
+  const double r2 = (angle(rotvec::Series2::quat(Vec3<double>{x2, 0, 0})) - x2) / (x2 * x2 * x2 / 24);
+  const double r4 = (angle(rotvec::Series4::quat(Vec3<double>{x4, 0, 0})) - x4) / (-std::pow(x4, 5) / 1920);
+  std::printf("q(phi) series at their bounds: error / leading term %.4f (2nd order), %.4f (4th)\n", r2, r4);
+  EXPECT_NEAR(std::abs(r2 - 1), 0.1, 0.002);
+  EXPECT_NEAR(std::abs(r4 - 1), 0.1, 0.002);
+  // Degree-20 Taylor series: the first dropped term x^21/21! reaches 2^-53 at the bound.
+  EXPECT_NEAR(std::pow(validity::kTaylor20, 21) / std::tgamma(22.0) / std::ldexp(1.0, -53), 1.0, 0.05);
+  // Bortz's next term (1/12)ϕ×(ϕ×ω) against ½ϕ×ω, and ⅙Δθ×(Δθ×Δv) against ½Δθ×Δv, perpendicular vectors.
+  EXPECT_NEAR((validity::kCrossProductConing / 12) / 0.5, 0.1, 1e-12);
+  EXPECT_NEAR((validity::kRotationHalf / 6) / 0.5, 0.1, 1e-12);
+  for_each_kernel([&]<class K>() {
+    const KernelInfo& i = K::kInfo;
+    EXPECT_GT(i.max_phi, 0.0) << i.name;
+    EXPECT_LT(i.max_phi, std::numbers::pi) << i.name;  // below the aliasing bound every reader enforces
+    if (i.name != "taylor4")                           // every other entry has cross-product coning
+      EXPECT_LE(i.max_phi, validity::kCrossProductConing) << i.name;
+  });
 }
 
 // The policies recomposed as seed give SeedKernel's numbers: the composition adds nothing of its own.

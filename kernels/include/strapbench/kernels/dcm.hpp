@@ -5,6 +5,7 @@
 #include "strapbench/attitude/dcm_attitude.hpp"
 #include "strapbench/kernels/composed.hpp"
 #include "strapbench/kernels/kernel_info.hpp"
+#include "strapbench/kernels/validity.hpp"
 #include "strapbench/position/midpoint.hpp"
 #include "strapbench/velocity/velocity_algorithm.hpp"
 
@@ -18,14 +19,18 @@ inline constexpr std::string_view kDcmSource =
     "Titterton & Weston, 2nd ed., 2004 (DCM update); Ignagni, JGCD 13(2), 1990 (4-sample coning)";
 
 struct Dcm4Exact : Dcm4<dcm::Rodrigues, 1> {
-  static constexpr KernelInfo kInfo{
-      "dcm4-exact", "4-sample DCM, exact Rodrigues, orthonormalized every update", kDcmSource, 8, 8,
-      kSamples};
+  static constexpr KernelInfo kInfo{"dcm4-exact",
+                                    "4-sample DCM, exact Rodrigues, orthonormalized every update",
+                                    kDcmSource,
+                                    8,
+                                    8,
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 struct Dcm4Exp3 : Dcm4<dcm::Order3, 1> {
   static constexpr KernelInfo kInfo{
       "dcm4-exp3", "4-sample DCM, 3rd-order exponential, orthonormalized every update", kDcmSource, 8, 8,
-      kSamples};
+      kSamples,    validity::least(validity::kRotationHalf, validity::kDcmExp3)};
 };
 struct Dcm4Exp3Ortho16 : Dcm4<dcm::Order3, 16> {
   static constexpr KernelInfo kInfo{"dcm4-exp3-ortho16",
@@ -33,17 +38,18 @@ struct Dcm4Exp3Ortho16 : Dcm4<dcm::Order3, 16> {
                                     kDcmSource,
                                     8,
                                     8,
-                                    kSamples};
+                                    kSamples,
+                                    validity::least(validity::kRotationHalf, validity::kDcmExp3)};
 };
 struct Dcm4Exp2 : Dcm4<dcm::Order2, 1> {
   static constexpr KernelInfo kInfo{
       "dcm4-exp2", "4-sample DCM, 2nd-order exponential, orthonormalized every update", kDcmSource, 8, 8,
-      kSamples};
+      kSamples,    validity::least(validity::kRotationHalf, validity::kDcmExp2)};
 };
 struct Dcm4Exp1 : Dcm4<dcm::Order1, 1> {
   static constexpr KernelInfo kInfo{
       "dcm4-exp1", "4-sample DCM, 1st-order exponential, orthonormalized every update", kDcmSource, 8, 8,
-      kSamples};
+      kSamples,    validity::least(validity::kRotationHalf, validity::kDcmExp1)};
 };
 
 }  // namespace strapbench

@@ -8,6 +8,7 @@
 #include "strapbench/attitude/taylor_attitude.hpp"
 #include "strapbench/kernels/composed.hpp"
 #include "strapbench/kernels/kernel_info.hpp"
+#include "strapbench/kernels/validity.hpp"
 #include "strapbench/position/midpoint.hpp"
 #include "strapbench/velocity/taylor_velocity.hpp"
 #include "strapbench/velocity/velocity_algorithm.hpp"
@@ -23,7 +24,8 @@ struct Taylor4
       "Wu, IEEE Trans. AES 56(3), 2020 (iNavFIter), monomial basis; Miller, JGCD 6(4), 1983",
       6,
       6,
-      kSamples};
+      kSamples,
+      validity::kTaylor20};
 };
 
 }  // namespace strapbench

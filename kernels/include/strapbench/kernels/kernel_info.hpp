@@ -17,6 +17,9 @@ struct KernelInfo {
   int sculling_order;  ///< declared order p of the classical sculling error (its part first order in A),
                        ///< likewise
   int samples;         ///< raw IMU samples per navigation update (N); navigation rate = IMU rate / N
+  /// Rotation per update |ϕ| [rad] up to which the kernel's algorithms hold to their declared orders: the
+  /// least of its algorithms' bounds (kernels/validity.hpp). `mechanize` warns past it.
+  double max_phi;
 };
 
 }  // namespace strapbench

@@ -5,6 +5,7 @@
 #include "strapbench/attitude/quaternion_attitude.hpp"
 #include "strapbench/kernels/composed.hpp"
 #include "strapbench/kernels/kernel_info.hpp"
+#include "strapbench/kernels/validity.hpp"
 #include "strapbench/position/ne_quaternion.hpp"
 #include "strapbench/velocity/second_order_sculling.hpp"
 #include "strapbench/velocity/velocity_algorithm.hpp"
@@ -19,24 +20,40 @@ inline constexpr std::string_view kMultiSampleSource =
     "Ignagni, JGCD 13(2), 1990 (coning); Savage, JGCD 21(1-2), 1998 (sculling, mid-point terms)";
 
 struct Quat2 : QuatMultiSample<2> {
-  static constexpr KernelInfo kInfo{
-      "quat2", "2-sample quaternion, 2-sample sculling, two-pass mid-point", kMultiSampleSource, 4, 4,
-      kSamples};
+  static constexpr KernelInfo kInfo{"quat2",
+                                    "2-sample quaternion, 2-sample sculling, two-pass mid-point",
+                                    kMultiSampleSource,
+                                    4,
+                                    4,
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 struct Quat3 : QuatMultiSample<3> {
-  static constexpr KernelInfo kInfo{
-      "quat3", "3-sample quaternion, 3-sample sculling, two-pass mid-point", kMultiSampleSource, 6, 6,
-      kSamples};
+  static constexpr KernelInfo kInfo{"quat3",
+                                    "3-sample quaternion, 3-sample sculling, two-pass mid-point",
+                                    kMultiSampleSource,
+                                    6,
+                                    6,
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 struct Quat4 : QuatMultiSample<4> {
-  static constexpr KernelInfo kInfo{
-      "quat4", "4-sample quaternion, 4-sample sculling, two-pass mid-point", kMultiSampleSource, 8, 8,
-      kSamples};
+  static constexpr KernelInfo kInfo{"quat4",
+                                    "4-sample quaternion, 4-sample sculling, two-pass mid-point",
+                                    kMultiSampleSource,
+                                    8,
+                                    8,
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 struct Quat5 : QuatMultiSample<5> {
-  static constexpr KernelInfo kInfo{
-      "quat5", "5-sample quaternion, 5-sample sculling, two-pass mid-point", kMultiSampleSource, 10, 10,
-      kSamples};
+  static constexpr KernelInfo kInfo{"quat5",
+                                    "5-sample quaternion, 5-sample sculling, two-pass mid-point",
+                                    kMultiSampleSource,
+                                    10,
+                                    10,
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 // The same coning with the velocity algorithm of velocity/second_order_sculling.hpp: the exact rotation term
 // on the update's totals and the second-order terms accumulated sample by sample, so that the velocity error
@@ -52,24 +69,40 @@ inline constexpr std::string_view kRot2Source =
     "second-order terms at the sample rate); Ignagni, Navigation 45(2), 1998 (N-sample sculling)";
 
 struct Quat2Rot2 : QuatMultiSampleRot2<2> {
-  static constexpr KernelInfo kInfo{
-      "quat2-rot2", "quat2, exact rotation term, sculling and 2nd-order terms per sample", kRot2Source, 4, 4,
-      kSamples};
+  static constexpr KernelInfo kInfo{"quat2-rot2",
+                                    "quat2, exact rotation term, sculling and 2nd-order terms per sample",
+                                    kRot2Source,
+                                    4,
+                                    4,
+                                    kSamples,
+                                    validity::kCrossProductConing};
 };
 struct Quat3Rot2 : QuatMultiSampleRot2<3> {
-  static constexpr KernelInfo kInfo{
-      "quat3-rot2", "quat3, exact rotation term, sculling and 2nd-order terms per sample", kRot2Source, 6, 4,
-      kSamples};
+  static constexpr KernelInfo kInfo{"quat3-rot2",
+                                    "quat3, exact rotation term, sculling and 2nd-order terms per sample",
+                                    kRot2Source,
+                                    6,
+                                    4,
+                                    kSamples,
+                                    validity::kCrossProductConing};
 };
 struct Quat4Rot2 : QuatMultiSampleRot2<4> {
-  static constexpr KernelInfo kInfo{
-      "quat4-rot2", "quat4, exact rotation term, sculling and 2nd-order terms per sample", kRot2Source, 8, 4,
-      kSamples};
+  static constexpr KernelInfo kInfo{"quat4-rot2",
+                                    "quat4, exact rotation term, sculling and 2nd-order terms per sample",
+                                    kRot2Source,
+                                    8,
+                                    4,
+                                    kSamples,
+                                    validity::kCrossProductConing};
 };
 struct Quat5Rot2 : QuatMultiSampleRot2<5> {
-  static constexpr KernelInfo kInfo{
-      "quat5-rot2", "quat5, exact rotation term, sculling and 2nd-order terms per sample", kRot2Source, 10, 4,
-      kSamples};
+  static constexpr KernelInfo kInfo{"quat5-rot2",
+                                    "quat5, exact rotation term, sculling and 2nd-order terms per sample",
+                                    kRot2Source,
+                                    10,
+                                    4,
+                                    kSamples,
+                                    validity::kCrossProductConing};
 };
 struct Quat2Series2 : QuatMultiSample<2, rotvec::Series2> {
   static constexpr KernelInfo kInfo{"quat2-series2",
@@ -77,7 +110,8 @@ struct Quat2Series2 : QuatMultiSample<2, rotvec::Series2> {
                                     kMultiSampleSource,
                                     4,
                                     4,
-                                    kSamples};
+                                    kSamples,
+                                    validity::least(validity::kRotationHalf, validity::kQuatSeries2)};
 };
 struct Quat4Series4 : QuatMultiSample<4, rotvec::Series4> {
   static constexpr KernelInfo kInfo{"quat4-series4",
@@ -85,11 +119,17 @@ struct Quat4Series4 : QuatMultiSample<4, rotvec::Series4> {
                                     kMultiSampleSource,
                                     8,
                                     8,
-                                    kSamples};
+                                    kSamples,
+                                    validity::least(validity::kRotationHalf, validity::kQuatSeries4)};
 };
 struct Quat2Qne : QuatMultiSample<2, rotvec::Exact, position::NeQuaternion> {
-  static constexpr KernelInfo kInfo{
-      "quat2-qne", "quat2 with the pole-safe position quaternion q_ne", kMultiSampleSource, 4, 4, kSamples};
+  static constexpr KernelInfo kInfo{"quat2-qne",
+                                    "quat2 with the pole-safe position quaternion q_ne",
+                                    kMultiSampleSource,
+                                    4,
+                                    4,
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 
 }  // namespace strapbench

@@ -11,6 +11,7 @@
 #include "strapbench/attitude/coning.hpp"
 #include "strapbench/attitude/quaternion_update.hpp"
 #include "strapbench/kernels/kernel_info.hpp"
+#include "strapbench/kernels/validity.hpp"
 #include "strapbench/nav/extrapolate.hpp"
 #include "strapbench/nav/increment.hpp"
 #include "strapbench/nav/state.hpp"
@@ -28,7 +29,8 @@ struct SeedKernel {
       "NOTES.md sections 4-6 (course notes on strapdown INS, with errata)",
       4,
       4,
-      kSamples};
+      kSamples,
+      validity::kRotationHalf};
 
   template <class T>
   static void step(NavState<T>& s, std::span<const Increment<T>, kSamples> in) {

@@ -6,6 +6,7 @@
 #include "strapbench/attitude/quaternion_attitude.hpp"
 #include "strapbench/kernels/composed.hpp"
 #include "strapbench/kernels/kernel_info.hpp"
+#include "strapbench/kernels/validity.hpp"
 #include "strapbench/position/ne_quaternion.hpp"
 #include "strapbench/position/rectangular.hpp"
 #include "strapbench/position/trapezoidal.hpp"
@@ -22,7 +23,8 @@ inline constexpr std::string_view kSource = "NOTES.md sections 4-6";
 
 /// `seed` rebuilt from the policies; equal to SeedKernel (kernels/tests/catalogue_test.cpp). Not listed.
 struct SeedComposed : Composed<1, seed_parts::Attitude, seed_parts::Velocity, seed_parts::Position> {
-  static constexpr KernelInfo kInfo{"seed-composed", "seed from the policies", seed_parts::kSource, 4, 4, 1};
+  static constexpr KernelInfo kInfo{
+      "seed-composed", "seed from the policies", seed_parts::kSource, 4, 4, 1, validity::kRotationHalf};
 };
 
 struct SeedConingNone
@@ -32,7 +34,8 @@ struct SeedConingNone
                                     "NOTES.md sections 4-6; uncompensated rotation vector",
                                     2,
                                     4,
-                                    kSamples};
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 
 struct SeedSculNone
@@ -43,7 +46,8 @@ struct SeedSculNone
                                     "NOTES.md section 5 without its 1/12 term",
                                     4,
                                     2,
-                                    kSamples};
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 
 struct SeedRotationExact
@@ -56,7 +60,8 @@ struct SeedRotationExact
       "Savage, JGCD 21(2), 1998 (velocity rotation compensation)",
       4,
       4,
-      kSamples};
+      kSamples,
+      validity::kCrossProductConing};
 };
 
 struct SeedZetaMid
@@ -67,7 +72,8 @@ struct SeedZetaMid
                                     "NOTES.md section 4 (erratum: mid-point is more accurate)",
                                     4,
                                     4,
-                                    kSamples};
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 
 struct SeedQuatSeries2 : Composed<1, attitude::Quaternion<coning::OnePlusPrevious, rotvec::Series2>,
@@ -77,7 +83,8 @@ struct SeedQuatSeries2 : Composed<1, attitude::Quaternion<coning::OnePlusPreviou
                                     "NOTES.md section 4; truncated quaternion series",
                                     4,
                                     4,
-                                    kSamples};
+                                    kSamples,
+                                    validity::least(validity::kRotationHalf, validity::kQuatSeries2)};
 };
 
 struct SeedQuatSeries4 : Composed<1, attitude::Quaternion<coning::OnePlusPrevious, rotvec::Series4>,
@@ -87,7 +94,8 @@ struct SeedQuatSeries4 : Composed<1, attitude::Quaternion<coning::OnePlusPreviou
                                     "NOTES.md section 4; truncated quaternion series",
                                     4,
                                     4,
-                                    kSamples};
+                                    kSamples,
+                                    validity::least(validity::kRotationHalf, validity::kQuatSeries4)};
 };
 
 struct SeedDcm : Composed<1, attitude::Dcm<coning::OnePlusPrevious, dcm::Rodrigues, 1>, seed_parts::Velocity,
@@ -98,7 +106,8 @@ struct SeedDcm : Composed<1, attitude::Dcm<coning::OnePlusPrevious, dcm::Rodrigu
       "Titterton & Weston, Strapdown Inertial Navigation Technology, 2nd ed., 2004",
       4,
       4,
-      kSamples};
+      kSamples,
+      validity::kRotationHalf};
 };
 
 struct SeedGravityPrevious
@@ -109,7 +118,8 @@ struct SeedGravityPrevious
                                     "NOTES.md section 5, terms at the previous epoch",
                                     4,
                                     4,
-                                    kSamples};
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 
 struct SeedGravityTwoPass
@@ -120,7 +130,8 @@ struct SeedGravityTwoPass
                                     "NOTES.md section 5; Savage, JGCD 21(2), 1998",
                                     4,
                                     4,
-                                    kSamples};
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 
 struct SeedPositionRectangular
@@ -130,7 +141,8 @@ struct SeedPositionRectangular
                                     "NOTES.md section 6, rates at t(k-1)",
                                     4,
                                     4,
-                                    kSamples};
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 
 struct SeedPositionTrapezoidal
@@ -140,7 +152,8 @@ struct SeedPositionTrapezoidal
                                     "NOTES.md section 6, mean of the end-point rates",
                                     4,
                                     4,
-                                    kSamples};
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 
 struct SeedPositionQne : Composed<1, seed_parts::Attitude, seed_parts::Velocity, position::NeQuaternion> {
@@ -149,7 +162,8 @@ struct SeedPositionQne : Composed<1, seed_parts::Attitude, seed_parts::Velocity,
                                     "Savage, JGCD 21(2), 1998 (wander-azimuth position update)",
                                     4,
                                     4,
-                                    kSamples};
+                                    kSamples,
+                                    validity::kRotationHalf};
 };
 
 }  // namespace strapbench
