@@ -1,3 +1,9 @@
+#!/usr/bin/python3
+"""The series bounds of kernels/include/strapbench/kernels/validity.hpp: for each truncated series, the
+rotation per update x [rad] at which its error is 10% off its leading term (q(phi) 2nd/4th order: angle
+error x^3/24, -x^5/1920; exp([phi x]) 1st-3rd order: Frobenius matrix error, leading term fitted at
+x = 1e-3), and where the degree-20 Taylor series' first dropped term x^21/21! reaches 2^-53.
+Run: /usr/bin/python3 kernels/validity.py"""
 import numpy as np
 from scipy.optimize import brentq
 def rel(f, lead):

@@ -35,8 +35,8 @@ namespace {
 /// it and averaged with the seed's: 676 flops against the seed's 614, 10.1% more (work_selftest.py).
 struct SelftestSeed {
   static constexpr int kSamples = 1;
-  static constexpr KernelInfo kInfo{"selftest-seed", "the seed (test-only)", "ci/gates/tests", 4, 4,
-                                    kSamples};
+  static constexpr KernelInfo kInfo{"selftest-seed", "the seed (test-only)",   "ci/gates/tests", 4, 4,
+                                    kSamples,        SeedKernel::kInfo.max_phi};
   template <class T>
   static void step(NavState<T>& s, std::span<const Increment<T>, kSamples> in) {
     SeedKernel::step(s, in);
