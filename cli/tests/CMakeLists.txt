@@ -10,6 +10,10 @@ strapbench_add_test(NAME conventions_test SOURCES conventions_test.cpp LIBS stra
 target_compile_definitions(conventions_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
 add_dependencies(conventions_test strapbench)
 
+strapbench_add_test(NAME edges_test SOURCES edges_test.cpp LABELS unit)
+target_compile_definitions(edges_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
+add_dependencies(edges_test strapbench)
+
 strapbench_add_test(NAME propagate_test SOURCES propagate_test.cpp LIBS strapbench::io strapbench::kernels LABELS unit)
 target_compile_definitions(propagate_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
 add_dependencies(propagate_test strapbench)
