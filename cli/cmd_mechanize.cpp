@@ -9,6 +9,7 @@
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
 #include "strapbench/io/nav_file.hpp"
+#include "strapbench/io/record_checks.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 #include "strapbench/run/mechanize.hpp"
@@ -59,10 +60,8 @@ int cmd_mechanize(int argc, char** argv, int first) {
     throw io::InputError("--max-rate-dps, --max-accel: must be positive; --max-height: above -12000");
   if (init_text.has_value() == init_file.has_value())
     throw io::InputError("give exactly one of --init, --init-file");
-  if (!(max_gap > 1.0))
-    throw io::InputError("--max-gap: must be greater than 1");
-  if (!find_kernel_info(kernel))
-    throw io::InputError("--kernel: unknown kernel '" + kernel + "' (see `strapbench kernels`)");
+  io::check_max_gap(max_gap, "--max-gap");
+  const KernelInfo& info = io::require_kernel(kernel, "--kernel");
 
   const io::NavRecord init =
       init_text ? io::parse_nav_record(*init_text, "--init") : io::read_nav_file(*init_file).front();
@@ -89,20 +88,9 @@ int cmd_mechanize(int argc, char** argv, int first) {
                  "strapbench mechanize: note: the last %zu sample(s) of %s do not fill a %s update; unused\n",
                  samples.size() - used, imu_path.c_str(), kernel.c_str());
   // Checked inputs can still take a kernel where its arithmetic overflows: say where, write nothing.
-  for (std::size_t k = 0; k < epochs.size(); ++k) {
-    const io::NavRecord& e = epochs[k];
-    const double fields[] = {e.lat_deg, e.lon_deg,  e.h,         e.v_N,    e.v_E,
-                             e.v_D,     e.roll_deg, e.pitch_deg, e.yaw_deg};
-    const char* names[] = {"lat", "lon", "h", "vN", "vE", "vD", "roll", "pitch", "yaw"};
-    for (int f = 0; f < 9; ++f)
-      if (!std::isfinite(fields[f])) {
-        std::fprintf(stderr,
-                     "strapbench mechanize: error: the navigation went non-finite at epoch %zu (t = %.17g s, "
-                     "after IMU sample %zu of %s): %s = %g; nothing written\n",
-                     k, e.t, k * std::size_t(find_kernel_info(kernel)->samples), imu_path.c_str(), names[f],
-                     fields[f]);
-        return 1;
-      }
+  if (const std::string why = io::nonfinite_track_problem(epochs, info.samples, imu_path); !why.empty()) {
+    std::fprintf(stderr, "strapbench mechanize: error: %s\n", why.c_str());
+    return 1;
   }
   const std::string text = io::format_nav(epochs);
   if (out)

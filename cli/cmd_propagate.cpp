@@ -18,6 +18,7 @@
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
 #include "strapbench/io/nav_file.hpp"
+#include "strapbench/io/record_checks.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 #include "strapbench/parallel/world.hpp"
@@ -265,8 +266,7 @@ int cmd_propagate(int argc, char** argv, int first) {
       throw io::InputError("give exactly one of --imu, --imu-each");
     if (n_text && !init_text)
       throw io::InputError("--n: only with --init (--init-file gives one vehicle per line)");
-    if (!find_kernel_info(kernel))
-      throw io::InputError("--kernel: unknown kernel '" + kernel + "' (see `strapbench kernels`)");
+    io::require_kernel(kernel, "--kernel");
     if (order_text != "vehicle" && order_text != "epoch")
       throw io::InputError("--order: 'vehicle' or 'epoch'");
     auto whole = [](double x, double lo, const char* what) {
@@ -277,8 +277,7 @@ int cmd_propagate(int argc, char** argv, int first) {
     threads = int(whole(threads_d, 0, "--threads"));
     block = whole(block_d, 1, "--block"), every = whole(every_d, 1, "--every");
     const std::size_t vehicle_block = whole(vblock_d, 1, "--vehicle-block");
-    if (!(max_gap > 1.0))
-      throw io::InputError("--max-gap: must be greater than 1");
+    io::check_max_gap(max_gap, "--max-gap");
     if (out && !std::filesystem::is_directory(*out))
       throw io::InputError("--out: '" + *out + "' is not a directory");
 

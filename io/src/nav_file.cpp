@@ -5,6 +5,7 @@
 
 #include "strapbench/convert/attitude.hpp"
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/record_checks.hpp"
 #include "strapbench/io/text_table.hpp"
 
 namespace strapbench::io {
@@ -41,9 +42,10 @@ NavRecord parse_nav_record(std::string_view text, const std::string& what) {
 std::vector<NavRecord> read_nav_file(const std::string& path) {
   std::vector<NavRecord> out;
   read_table(path, kNavColumns, [&](long line, const std::vector<double>& f) {
-    if (std::abs(f[1]) > 90.0)
-      throw InputError(where(path, line, "field 2 (lat): outside [-90, 90] deg"));
-    out.push_back(from_fields(f));
+    const NavRecord r = from_fields(f);
+    if (const std::string why = nav_record_problem(r); !why.empty())
+      throw InputError(where(path, line, why));
+    out.push_back(r);
   });
   return out;
 }

@@ -1,0 +1,58 @@
+// The checks of the readers, on records already in memory: read_imu_file and read_nav_file apply them to a
+// file's lines, the Python module to numpy arrays, so that both refuse the same data with the same reasons.
+// Each *_problem function returns the reason (empty when there is none); the caller puts the place in front
+// ("file:line: ", "imu[3]: ").
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "strapbench/io/imu_file.hpp"
+#include "strapbench/io/nav_file.hpp"
+#include "strapbench/kernels/kernel_info.hpp"
+
+namespace strapbench::io {
+
+/// Why sample `r`, after one at `t_prev`, is refused: time that does not increase (`first`: t_prev is the
+/// initial state's time); with opt.plausible also |Δθ| ≥ π and the rate and acceleration bounds.
+std::string imu_sample_problem(const ImuRecord& r, double t_prev, bool first, const ImuReadOptions& opt);
+
+/// The first gap of `records` (an interval longer than max_gap times the median): the index of the sample
+/// that closes it and the reason.
+struct ImuGap {
+  std::size_t index;
+  std::string reason;
+};
+std::optional<ImuGap> imu_gap_problem(std::span<const ImuRecord> records, double max_gap);
+
+/// Why a navigation record is refused as data: latitude outside [−90, 90] deg.
+std::string nav_record_problem(const NavRecord& r);
+
+/// `place(i)` names record i in a message, e.g. "imu[3]".
+using Place = std::function<std::string(std::size_t)>;
+
+/// Everything read_imu_file checks, on samples in memory: finite fields (what the text parser ensures),
+/// then imu_sample_problem per sample and the gaps. Throws InputError "place(i): reason".
+void check_imu_records(std::span<const ImuRecord> records, const ImuReadOptions& opt, const Place& place);
+
+/// Finite fields and nav_record_problem for each record. Throws InputError "place(i): reason".
+void check_nav_records(std::span<const NavRecord> records, const Place& place);
+
+/// The catalogue entry named `name`; InputError "`what`: unknown kernel 'x' (see `strapbench kernels`)"
+/// otherwise (`what`: the option or argument that gave it, "--kernel" on the command line).
+const KernelInfo& require_kernel(std::string_view name, const std::string& what);
+
+/// InputError "`what`: must be greater than 1" unless max_gap > 1.
+void check_max_gap(double max_gap, const std::string& what);
+
+/// The first epoch of a mechanized track with a non-finite field, as mechanize reports it ("the navigation
+/// went non-finite at epoch k (t = …, after IMU sample … of `source`): lat = nan; nothing written"), or
+/// empty. `samples_per_epoch`: the kernel's N.
+std::string nonfinite_track_problem(std::span<const NavRecord> epochs, int samples_per_epoch,
+                                    const std::string& source);
+
+}  // namespace strapbench::io
