@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "eigen_seed.hpp"
+#include "io_bench.hpp"
 #include "limits.hpp"
 #include "strapbench/batch/vehicle_batch.hpp"
 #include "strapbench/convert/attitude.hpp"
@@ -404,6 +405,7 @@ std::string nname(std::size_t n) {
 }
 
 void register_all(std::map<std::string, std::string>& context) {
+  register_io_benchmarks();
   for (int t = 1; t <= 2; ++t) {
     const std::string ts = "/threads:" + std::to_string(t);
     add("limit/fma" + ts, true, [t](benchmark::State& st) { bm_fma_peak(st, t); });

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
+#include "strapbench/io/large_buffer.hpp"
 #include "strapbench/io/nav_file.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/kernels/catalogue.hpp"
@@ -19,11 +20,14 @@ namespace {
 constexpr const char* kHelp =
     R"(usage: strapbench mechanize --imu FILE (--init STATE | --init-file FILE) [options]
 
-  --imu FILE        IMU increments: time [s], dtheta_xyz [rad], dvel_xyz [m/s] per line (body FRD)
+  --imu FILE        IMU increments: time [s], dtheta_xyz [rad], dvel_xyz [m/s] per line (body FRD); a
+                    FILE.npy is NumPy's binary format, rows x 7 float64 (io/README.md)
   --init STATE      initial state "t,lat,lon,h,vN,vE,vD,roll,pitch,yaw" [s, deg, deg, m, m/s, deg]
-  --init-file FILE  initial state from the first line of a navigation file (e.g. a reference truth file)
+  --init-file FILE  initial state from the first line of a navigation file (e.g. a reference truth file,
+                    text or .npy)
   --kernel NAME     catalogue kernel (default: seed; `strapbench kernels` lists them)
-  --out FILE        output navigation file (default: standard output), written only when complete
+  --out FILE        output navigation file (default: standard output), written only when complete; a
+                    FILE.npy is written as NumPy's rows x 10 float64
   --max-gap X       reject intervals longer than X times the median interval (default 5)
   --max-rate-dps W  reject samples whose |dtheta|/dt exceeds W deg/s (default 10000: above the catalogue's
                     fastest reference, 3000 deg/s; a spinning projectile's gyro may need more). |dtheta| >= pi
@@ -34,7 +38,7 @@ constexpr const char* kHelp =
 Exit codes: 0 done; 1 the navigation went non-finite (the first epoch named, nothing written); 2 bad input.
 
 Output: one line per navigation epoch, the initial one first: time [s], lat, lon [deg], h [m],
-v_N, v_E, v_D [m/s], roll, pitch, yaw [deg], at full precision.
+v_N, v_E, v_D [m/s], roll, pitch, yaw [deg], each the shortest text that reads back bit for bit.
 )";
 }  // namespace
 
@@ -65,7 +69,7 @@ int cmd_mechanize(int argc, char** argv, int first) {
     throw io::InputError("--kernel: unknown kernel '" + kernel + "' (see `strapbench kernels`)");
 
   const io::NavRecord init =
-      init_text ? io::parse_nav_record(*init_text, "--init") : io::read_nav_file(*init_file).front();
+      init_text ? io::parse_nav_record(*init_text, "--init") : io::read_first_nav_record(*init_file);
   io::check_plausible(init, init_text ? "--init" : *init_file + ":1", bounds);
   io::ImuReadOptions read;
   read.t0 = init.t;
@@ -76,7 +80,9 @@ int cmd_mechanize(int argc, char** argv, int first) {
   const auto records = io::read_imu_file(imu_path, read);
   const auto samples = io::to_increments(records, init.t);
 
-  std::vector<io::NavRecord> epochs{init};
+  std::vector<io::NavRecord> epochs;
+  io::reserve_large(epochs, samples.size() / std::size_t(find_kernel_info(kernel)->samples) + 1);
+  epochs.push_back(init);
   std::size_t used = 0;
   with_kernel(kernel, [&]<class K>() {
     NavState<double> s = io::to_state(init);
@@ -104,11 +110,10 @@ int cmd_mechanize(int argc, char** argv, int first) {
         return 1;
       }
   }
-  const std::string text = io::format_nav(epochs);
   if (out)
-    io::write_file_atomic(*out, text);
+    io::write_nav_file(*out, epochs);
   else
-    std::fputs(text.c_str(), stdout);
+    std::fputs(io::format_nav(epochs).c_str(), stdout);
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/file_format.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/reference/catalogue.hpp"
 #include "strapbench/reference/generator.hpp"
@@ -19,7 +20,7 @@ namespace strapbench::cli {
 namespace {
 constexpr const char* kHelp = R"(usage: strapbench reference list
        strapbench reference MOTION --out DIR [--rate HZ] [--duration S] [--param NAME=VALUE,...]
-                                 [--imu-errors GRADE|FILE --seed S [--vehicle I]]
+                                 [--imu-errors GRADE|FILE --seed S [--vehicle I]] [--format text|npy]
 
 Writes the exact, error-free output of an ideal IMU on an analytic motion:
   DIR/imu.txt    increments per sample (the file `strapbench mechanize --imu` reads), full precision
@@ -38,6 +39,9 @@ Writes the exact, error-free output of an ideal IMU on an analytic motion:
                        file of `name = value` lines (sensors/README.md)
   --seed S             the random generator's seed, 0 to 2^64-1 (required with --imu-errors)
   --vehicle I          which vehicle's draw (default 0)
+  --format F           text (default: imu.txt, truth.txt, imu_corrupted.txt) or npy (imu.npy, truth.npy,
+                       imu_corrupted.npy: NumPy's binary format, rows x 7 and rows x 10 float64, which
+                       numpy.load reads and mechanize, propagate take as they are; io/README.md)
 )";
 
 std::uint64_t parse_whole(const std::string& text, const char* what) {
@@ -84,6 +88,7 @@ int cmd_reference(int argc, char** argv, int first) {
   const auto imu_errors = args.get("imu-errors");
   const auto seed_text = args.get("seed");
   const auto vehicle_text = args.get("vehicle");
+  const io::FileFormat format = io::parse_file_format(args.get_or("format", "text"), "--format");
   args.finish();
   if (!imu_errors && (seed_text || vehicle_text))
     throw io::InputError(std::string(seed_text ? "--seed" : "--vehicle") + ": only with --imu-errors");
@@ -110,17 +115,16 @@ int cmd_reference(int argc, char** argv, int first) {
     if (data.imu.size() >= sensors::kConstantsSample)
       throw io::InputError("--imu-errors: at most 2^32 - 1 samples");
     reference::ExtraOutput extra;
-    extra.file = "imu_corrupted.txt";
-    extra.content = io::format_imu(
-        sensors::corrupt_records(data.imu, opt.t0, 1.0 / opt.rate, grade->spec, seed, vehicle));
-    extra.json = "\"imu_errors\": {\"file\": \"imu_corrupted.txt\", \"seed\": " + std::to_string(seed) +
-                 ", \"vehicle\": " + std::to_string(vehicle) +
+    extra.file = "imu_corrupted";
+    extra.imu = sensors::corrupt_records(data.imu, opt.t0, 1.0 / opt.rate, grade->spec, seed, vehicle);
+    extra.json = "\"imu_errors\": {\"file\": \"imu_corrupted" + std::string(io::extension(format)) +
+                 "\", \"seed\": " + std::to_string(seed) + ", \"vehicle\": " + std::to_string(vehicle) +
                  ", \"model\": \"NOTES.md section 3, sensors/imu_error.hpp; Philox4x32-10 keyed (seed, "
                  "sample, stream, vehicle)\"" +
                  ", \"grade\": " + sensors::imu_grade_json(*grade, "  ") + "}";
-    reference::write_reference(out, motion, resolved, opt, data, &extra);
+    reference::write_reference(out, motion, resolved, opt, data, &extra, format);
   } else {
-    reference::write_reference(out, motion, resolved, opt, data);
+    reference::write_reference(out, motion, resolved, opt, data, nullptr, format);
   }
   std::fprintf(
       stderr, "strapbench reference: %s, %zu samples at %g Hz (Gauss-Legendre %d x %d per sample) -> %s\n",

@@ -1,6 +1,7 @@
-# strapbench::io — the readers and writers of strapbench's text formats (IMU increments, navigation
-# epochs); one of each, shared by every command. Errors name file, line and field.
-add_library(strapbench_io STATIC src/text_table.cpp src/imu_file.cpp src/nav_file.cpp)
+# strapbench::io — the readers and writers of strapbench's files (IMU increments, navigation epochs), text
+# or .npy; one of each, shared by every command. Errors name file, line and field (io/README.md).
+add_library(strapbench_io STATIC src/text_table.cpp src/imu_file.cpp src/nav_file.cpp src/atomic_file.cpp
+                          src/large_buffer.cpp src/number_text.cpp src/npy.cpp src/file_format.cpp)
 add_library(strapbench::io ALIAS strapbench_io)
 target_include_directories(strapbench_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(strapbench_io PUBLIC strapbench::kernels PRIVATE strapbench_options)

@@ -1,22 +1,103 @@
 #include "strapbench/io/nav_file.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <memory>
 
 #include "strapbench/convert/attitude.hpp"
+#include "strapbench/io/atomic_file.hpp"
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/file_format.hpp"
+#include "strapbench/io/large_buffer.hpp"
+#include "strapbench/io/npy.hpp"
+#include "strapbench/io/number_text.hpp"
 #include "strapbench/io/text_table.hpp"
+#include "text_rows.hpp"
 
 namespace strapbench::io {
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
-const std::vector<std::string_view> kNavColumns = {"time", "lat", "lon",  "h",     "v_N",
-                                                   "v_E",  "v_D", "roll", "pitch", "yaw"};
+constexpr std::array<std::string_view, kNavColumns> kNavNames = {"time", "lat", "lon",  "h",     "v_N",
+                                                                 "v_E",  "v_D", "roll", "pitch", "yaw"};
+constexpr const char* kNavHeader = "# time[s] lat lon [deg] h[m] v_N v_E v_D [m/s] roll pitch yaw [deg]\n";
 
-NavRecord from_fields(const std::vector<double>& f) {
-  return {f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], f[8], f[9]};
+NavRecord from_fields(const double* f) {
+  NavRecord r;
+  std::memcpy(&r, f, sizeof r);
+  return r;
 }
+
+/// A .npy file's records, each checked as a text line is: finite fields, |lat| <= 90.
+std::vector<NavRecord> read_nav_npy(const std::string& path, std::size_t max_rows) {
+  std::vector<NavRecord> out;
+  read_npy(
+      path, kNavColumns,
+      [&](std::size_t rows) {
+        reserve_large(out, rows);
+        out.resize(rows);
+        return reinterpret_cast<double*>(out.data());
+      },
+      max_rows);
+  if (out.empty())
+    throw InputError(where(path, 0, "no data rows"));
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double* f = reinterpret_cast<const double*>(&out[i]);
+    const std::string row = path + ": row " + std::to_string(i + 1) + ": ";
+    for (std::size_t c = 0; c < kNavColumns; ++c)
+      if (!std::isfinite(f[c])) {
+        char buf[32];
+        *format_shortest(buf, f[c]) = '\0';
+        throw InputError(row + "field " + std::to_string(c + 1) + " (" + std::string(kNavNames[c]) +
+                         "): " + buf + " is not finite");
+      }
+    if (std::abs(f[1]) > 90.0)
+      throw InputError(row + "field 2 (lat): outside [-90, 90] deg");
+  }
+  return out;
+}
+
+bool has_data(std::string_view line) {
+  line = line.substr(0, std::min(line.find('#'), line.size()));
+  return line.find_first_not_of(" \t,\r") != std::string_view::npos;
+}
+
+/// The text up to the end of its first data line, read 64 KiB at a time (not the whole file).
+std::string first_data_line(const std::string& path) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f)
+    throw InputError(where(path, 0, std::string("cannot open: ") + std::strerror(errno)));
+  std::string text;
+  std::size_t scanned = 0;
+  char buf[1 << 16];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f.get())) > 0;) {
+    text.append(buf, n);
+    for (std::size_t eol; (eol = text.find('\n', scanned)) != std::string::npos; scanned = eol + 1)
+      if (has_data(std::string_view(text).substr(scanned, eol - scanned))) {
+        text.resize(eol + 1);
+        return text;
+      }
+  }
+  if (std::ferror(f.get()))
+    throw InputError(where(path, 0, std::string("read error: ") + std::strerror(errno)));
+  return text;
+}
+
+std::vector<NavRecord> parse_nav_text(std::string_view text, const std::string& path) {
+  std::vector<NavRecord> out;
+  reserve_large(out, text.size() / 180 + 16);
+  detail::for_each_row(text, path, kNavNames, [&](long line, const double* f) {
+    if (std::abs(f[1]) > 90.0)
+      throw InputError(where(path, line, "field 2 (lat): outside [-90, 90] deg"));
+    out.push_back(from_fields(f));
+  });
+  return out;
+}
+
 }  // namespace
 
 NavRecord to_record(double t, const NavState<double>& s) {
@@ -32,20 +113,23 @@ NavState<double> to_state(const NavRecord& r) {
 }
 
 NavRecord parse_nav_record(std::string_view text, const std::string& what) {
-  const NavRecord r = from_fields(parse_list(text, kNavColumns.size(), what));
+  const NavRecord r = from_fields(parse_list(text, kNavColumns, what).data());
   if (std::abs(r.lat_deg) > 90.0)
     throw InputError(what + ": latitude " + std::to_string(r.lat_deg) + " deg outside [-90, 90]");
   return r;
 }
 
 std::vector<NavRecord> read_nav_file(const std::string& path) {
-  std::vector<NavRecord> out;
-  read_table(path, kNavColumns, [&](long line, const std::vector<double>& f) {
-    if (std::abs(f[1]) > 90.0)
-      throw InputError(where(path, line, "field 2 (lat): outside [-90, 90] deg"));
-    out.push_back(from_fields(f));
-  });
-  return out;
+  if (format_of(path) == FileFormat::npy)
+    return read_nav_npy(path, 0);
+  const ByteBuffer text = read_whole_file(path);
+  return parse_nav_text(std::string_view(text.data(), text.size()), path);
+}
+
+NavRecord read_first_nav_record(const std::string& path) {
+  if (format_of(path) == FileFormat::npy)
+    return read_nav_npy(path, 1).front();
+  return parse_nav_text(first_data_line(path), path).front();
 }
 
 void check_plausible(const NavRecord& r, const std::string& what, const StateBounds& b) {
@@ -64,14 +148,18 @@ void check_plausible(const NavRecord& r, const std::string& what, const StateBou
 }
 
 std::string format_nav(const std::vector<NavRecord>& records) {
-  std::string s = "# time[s] lat lon [deg] h[m] v_N v_E v_D [m/s] roll pitch yaw [deg]\n";
-  char buf[400];
-  for (const auto& r : records) {
-    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", r.t,
-                  r.lat_deg, r.lon_deg, r.h, r.v_N, r.v_E, r.v_D, r.roll_deg, r.pitch_deg, r.yaw_deg);
-    s += buf;
-  }
-  return s;
+  return format_table(kNavHeader, reinterpret_cast<const double*>(records.data()), records.size(),
+                      kNavColumns);
+}
+
+void write_nav_file(const std::string& path, const std::vector<NavRecord>& records) {
+  AtomicFile out(path);
+  const auto* data = reinterpret_cast<const double*>(records.data());
+  if (format_of(path) == FileFormat::npy)
+    write_npy(out, data, records.size(), kNavColumns);
+  else
+    write_table(out, kNavHeader, data, records.size(), kNavColumns);
+  out.commit();
 }
 
 }  // namespace strapbench::io

@@ -1,14 +1,12 @@
 #include "strapbench/io/text_table.hpp"
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 
+#include "strapbench/io/atomic_file.hpp"
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/large_buffer.hpp"
+#include "text_rows.hpp"
 
 namespace strapbench::io {
 
@@ -18,18 +16,14 @@ std::string where(const std::string& path, long line, const std::string& what) {
 
 namespace {
 
-bool is_sep(char c) {
-  return c == ' ' || c == '\t' || c == ',' || c == '\r';
-}
-
 std::vector<std::string_view> split(std::string_view s) {
   std::vector<std::string_view> out;
   std::size_t i = 0;
   while (i < s.size()) {
-    while (i < s.size() && is_sep(s[i]))
+    while (i < s.size() && detail::is_sep(s[i]))
       ++i;
     std::size_t j = i;
-    while (j < s.size() && !is_sep(s[j]))
+    while (j < s.size() && !detail::is_sep(s[j]))
       ++j;
     if (j > i)
       out.push_back(s.substr(i, j - i));
@@ -39,6 +33,31 @@ std::vector<std::string_view> split(std::string_view s) {
 }
 
 }  // namespace
+
+namespace detail {
+
+bool parse_line(std::string_view s, const std::string& path, long n, std::span<const std::string_view> names,
+                double* values) {
+  if (const auto hash = s.find('#'); hash != std::string_view::npos)
+    s = s.substr(0, hash);
+  const auto fields = split(s);
+  if (fields.empty())
+    return false;
+  if (fields.size() != names.size())
+    throw InputError(
+        where(path, n,
+              "expected " + std::to_string(names.size()) + " columns, got " + std::to_string(fields.size())));
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    values[i] = parse_finite(
+        fields[i], where(path, n, "field " + std::to_string(i + 1) + " (" + std::string(names[i]) + ")"));
+  return true;
+}
+
+void throw_no_rows(const std::string& path) {
+  throw InputError(where(path, 0, "no data rows"));
+}
+
+}  // namespace detail
 
 double parse_finite(std::string_view text, const std::string& what) {
   double v = 0.0;
@@ -66,54 +85,19 @@ std::vector<double> parse_list(std::string_view text, std::size_t count, const s
 
 void read_table(const std::string& path, const std::vector<std::string_view>& names,
                 const std::function<void(long, const std::vector<double>&)>& row) {
-  std::ifstream in(path);
-  if (!in)
-    throw InputError(where(path, 0, std::string("cannot open: ") + std::strerror(errno)));
-  std::string line;
+  const ByteBuffer text = read_whole_file(path);
   std::vector<double> values(names.size());
-  long n = 0, rows = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    std::string_view s(line);
-    if (const auto hash = s.find('#'); hash != std::string_view::npos)
-      s = s.substr(0, hash);
-    const auto fields = split(s);
-    if (fields.empty())
-      continue;
-    if (fields.size() != names.size())
-      throw InputError(where(
-          path, n,
-          "expected " + std::to_string(names.size()) + " columns, got " + std::to_string(fields.size())));
-    for (std::size_t i = 0; i < fields.size(); ++i)
-      values[i] = parse_finite(
-          fields[i], where(path, n, "field " + std::to_string(i + 1) + " (" + std::string(names[i]) + ")"));
-    row(n, values);
-    ++rows;
-  }
-  if (in.bad())
-    throw InputError(where(path, n, "read error"));
-  if (rows == 0)
-    throw InputError(where(path, 0, "no data rows"));
+  detail::for_each_row(std::string_view(text.data(), text.size()), path, names,
+                       [&](long line, const double* v) {
+                         values.assign(v, v + names.size());
+                         row(line, values);
+                       });
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw InputError(where(path, 0, std::string("cannot write: ") + std::strerror(errno)));
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(where(path, 0, "write failed"));
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string err = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw InputError(where(path, 0, "cannot replace: " + err));
-  }
+  AtomicFile out(path);
+  out.write(content.data(), content.size());
+  out.commit();
 }
 
 }  // namespace strapbench::io

@@ -5,6 +5,7 @@
 
 #include "strapbench/earth/wgs84.hpp"
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/nav_file.hpp"
 #include "strapbench/io/text_table.hpp"
 
 #ifndef STRAPBENCH_VERSION
@@ -31,7 +32,7 @@ std::string num(double x) {
 }  // namespace
 
 std::string meta_json(const MotionInfo& motion, const ParamValues& params, const GenerateOptions& opt,
-                      const ReferenceData& data, const std::string& extra_member) {
+                      const ReferenceData& data, const std::string& extra_member, io::FileFormat format) {
   std::string j = "{\n";
   j += "  \"motion\": " + quoted(motion.name) + ",\n";
   j += "  \"physics\": " + quoted(motion.physics) + ",\n";
@@ -53,7 +54,8 @@ std::string meta_json(const MotionInfo& motion, const ParamValues& params, const
   j += "  \"earth_model\": {\"ellipsoid\": \"WGS84\", \"a_m\": " + num(wgs84::kA) +
        ", \"f\": " + num(wgs84::kF) + ", \"omega_e_rad_s\": " + num(wgs84::kOmegaE) +
        ", \"gravity\": \"WGS84 normal gravity, NIMA TR8350.2 eq. 4-1 x eq. 4-3, earth/wgs84.hpp\"},\n";
-  j += "  \"files\": {\"imu\": \"imu.txt\", \"truth\": \"truth.txt\"},\n";
+  const std::string ext = io::extension(format);
+  j += "  \"files\": {\"imu\": \"imu" + ext + "\", \"truth\": \"truth" + ext + "\"},\n";
   if (!extra_member.empty())
     j += "  " + extra_member + ",\n";
   j += "  \"tool\": " + quoted(std::string("strapbench ") + STRAPBENCH_VERSION) + "\n";
@@ -61,18 +63,20 @@ std::string meta_json(const MotionInfo& motion, const ParamValues& params, const
 }
 
 void write_reference(const std::string& dir, const MotionInfo& motion, const ParamValues& params,
-                     const GenerateOptions& opt, const ReferenceData& data, const ExtraOutput* extra) {
+                     const GenerateOptions& opt, const ReferenceData& data, const ExtraOutput* extra,
+                     io::FileFormat format) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw io::InputError("--out: cannot create directory '" + dir + "'" + (ec ? ": " + ec.message() : ""));
   const std::filesystem::path d(dir);
-  io::write_file_atomic((d / "imu.txt").string(), io::format_imu(data.imu));
-  io::write_file_atomic((d / "truth.txt").string(), io::format_nav(data.truth));
+  const std::string ext = io::extension(format);
+  io::write_imu_file((d / ("imu" + ext)).string(), data.imu);
+  io::write_nav_file((d / ("truth" + ext)).string(), data.truth);
   if (extra)
-    io::write_file_atomic((d / extra->file).string(), extra->content);
+    io::write_imu_file((d / (extra->file + ext)).string(), extra->imu);
   io::write_file_atomic((d / "meta.json").string(),
-                        meta_json(motion, params, opt, data, extra ? extra->json : ""));
+                        meta_json(motion, params, opt, data, extra ? extra->json : "", format));
 }
 
 }  // namespace strapbench::reference

@@ -1,10 +1,12 @@
 // The IMU increment file: 7 columns, one sample per line,
 //   time [s]  dθ_x dθ_y dθ_z [rad]  dv_x dv_y dv_z [m/s]     (body axes forward-right-down)
 // where the increments integrate over (t_{k−1}, t_k]. The first sample's interval starts at the initial
-// state's time. Whitespace or commas separate fields; '#' starts a comment.
+// state's time. Whitespace or commas separate fields; '#' starts a comment. As .npy (by the file's
+// extension, io/README.md): a rows × 7 float64 matrix of the same columns.
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "strapbench/lane/vec3.hpp"
@@ -16,6 +18,9 @@ struct ImuRecord {
   double t;
   Vec3<double> dtheta, dvel;
 };
+/// Columns of the file; a record is these doubles, in this order (read and written as one block).
+constexpr std::size_t kImuColumns = 7;
+static_assert(sizeof(ImuRecord) == kImuColumns * sizeof(double));
 
 struct ImuReadOptions {
   double t0;             ///< time of the initial state: the first interval is (t0, t_1]
@@ -30,13 +35,22 @@ struct ImuReadOptions {
 };
 
 /// Reads and checks the whole file: column count, finite numbers, strictly increasing time, no gaps, and
-/// (with `plausible`) the increments' bounds, each error at its file:line and field.
+/// (with `plausible`) the increments' bounds, each error at its file:line and field (a .npy file's at
+/// "file: row R: field"). Text or .npy by the extension (file_format.hpp).
 std::vector<ImuRecord> read_imu_file(const std::string& path, const ImuReadOptions& opt);
+
+/// The same reading and checks of text in memory; `name` stands for the file in messages.
+std::vector<ImuRecord> parse_imu_text(std::string_view text, const std::string& name,
+                                      const ImuReadOptions& opt);
 
 /// Increments with their own Δt from the time tags (the first from t0).
 std::vector<Increment<double>> to_increments(const std::vector<ImuRecord>& records, double t0);
 
-/// Full precision (17 significant digits), readable back bit for bit.
+/// A header comment, then one line per record, each number the shortest text that reads back to the same
+/// double (std::to_chars): bit for bit.
 std::string format_imu(const std::vector<ImuRecord>& records);
+
+/// Writes the records to `path`, as text or as .npy by its extension, atomically (nothing half-written).
+void write_imu_file(const std::string& path, const std::vector<ImuRecord>& records);
 
 }  // namespace strapbench::io

@@ -1,6 +1,8 @@
 // The navigation file: one epoch per line, 10 columns,
 //   time [s]  lat lon [deg]  h [m]  v_N v_E v_D [m/s]  roll pitch yaw [deg]
-// written at full precision. The same layout describes an initial state (`--init`) and reference truth.
+// written as the shortest text that reads back bit for bit. The same layout describes an initial state
+// (`--init`) and reference truth. As .npy (by the file's extension, io/README.md): a rows × 10 float64
+// matrix.
 #pragma once
 
 #include <string>
@@ -17,6 +19,8 @@ struct NavRecord {
   double v_N, v_E, v_D;
   double roll_deg, pitch_deg, yaw_deg;
 };
+constexpr std::size_t kNavColumns = 10;
+static_assert(sizeof(NavRecord) == kNavColumns * sizeof(double), "a record is its doubles");
 
 NavRecord to_record(double t, const NavState<double>& s);
 /// A NavState at rest in its history (NavState::initial) from a record.
@@ -25,7 +29,10 @@ NavState<double> to_state(const NavRecord& r);
 /// "t,lat,lon,h,vN,vE,vD,roll,pitch,yaw" (commas or spaces); `what` names the source in messages.
 NavRecord parse_nav_record(std::string_view text, const std::string& what);
 
+/// Every epoch of a navigation file (text, or .npy by its extension): finite numbers, |lat| <= 90.
 std::vector<NavRecord> read_nav_file(const std::string& path);
+/// Only the first epoch (an initial state): the rest of the file is not read.
+NavRecord read_first_nav_record(const std::string& path);
 
 /// Bounds of a plausible initial state. Heights: from below the deepest ocean floor to 100 km, where the
 /// normal-gravity height series (NIMA TR8350.2 eq. 4-3, second order in h) is meant for near-Earth use;
@@ -37,5 +44,7 @@ struct StateBounds {
 /// Throws InputError naming `what`, the field, the value and the bound.
 void check_plausible(const NavRecord& r, const std::string& what, const StateBounds& b = {});
 std::string format_nav(const std::vector<NavRecord>& records);
+/// Writes the records to `path`, as text or as .npy by its extension, atomically (nothing half-written).
+void write_nav_file(const std::string& path, const std::vector<NavRecord>& records);
 
 }  // namespace strapbench::io

@@ -1,8 +1,11 @@
-// Writing a reference run: DIR/imu.txt, DIR/truth.txt (io's writers) and DIR/meta.json, each atomically.
+// Writing a reference run: DIR/imu.txt, DIR/truth.txt (io's writers; imu.npy, truth.npy as NumPy's
+// format) and DIR/meta.json, each atomically.
 #pragma once
 
 #include <string>
 
+#include "strapbench/io/file_format.hpp"
+#include "strapbench/io/imu_file.hpp"
 #include "strapbench/reference/catalogue.hpp"
 #include "strapbench/reference/generator.hpp"
 
@@ -11,20 +14,21 @@ namespace strapbench::reference {
 /// The metadata of a run as JSON: motion, parameters (SI and as shown), rate, duration, quadrature, Earth
 /// model, tool version.
 std::string meta_json(const MotionInfo& motion, const ParamValues& params, const GenerateOptions& opt,
-                      const ReferenceData& data, const std::string& extra_member = "");
+                      const ReferenceData& data, const std::string& extra_member = "",
+                      io::FileFormat format = io::FileFormat::text);
 
 /// Files written beside the exact ones (e.g. the increments through an IMU error model) and what
 /// meta.json says of them: `json` is one JSON member, `"name": value`, inserted before "tool".
 struct ExtraOutput {
-  std::string file;  ///< name inside the directory
-  std::string content;
+  std::string file;  ///< name inside the directory, without its extension (the run's format gives it)
+  std::vector<io::ImuRecord> imu;
   std::string json;
 };
 
-/// Creates `dir` if needed and writes the three files (and `extra`, if given); meta.json last, so that its
-/// presence means the run is complete.
+/// Creates `dir` if needed and writes the three files (and `extra`, if given), as text or .npy; meta.json
+/// last, so that its presence means the run is complete.
 void write_reference(const std::string& dir, const MotionInfo& motion, const ParamValues& params,
                      const GenerateOptions& opt, const ReferenceData& data,
-                     const ExtraOutput* extra = nullptr);
+                     const ExtraOutput* extra = nullptr, io::FileFormat format = io::FileFormat::text);
 
 }  // namespace strapbench::reference
