@@ -1,5 +1,7 @@
 #include "strapbench/io/number_text.hpp"
 
+#include "strapbench/io/large_buffer.hpp"
+
 #include <algorithm>
 #include <vector>
 
@@ -24,7 +26,9 @@ std::size_t format_rows(char* buf, const double* data, std::size_t first, std::s
 }  // namespace
 
 std::string format_table(std::string_view header, const double* data, std::size_t rows, std::size_t cols) {
-  std::string s(header);
+  std::string s;
+  reserve_large(s, header.size() + rows * cols * 24);  // 22 characters a number is typical
+  s = header;
   const std::size_t kChunk = 4096;
   std::vector<char> buf(kChunk * cols * (kMaxDoubleChars + 1));
   for (std::size_t r = 0; r < rows; r += kChunk) {
