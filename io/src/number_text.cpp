@@ -9,6 +9,12 @@ namespace strapbench::io {
 
 namespace {
 
+/// s.reserve(n) with huge pages advised over the new storage (a 100 MB text is first touched here).
+void reserve_large(std::string& s, std::size_t n) {
+  s.reserve(n);
+  advise_huge_pages(s.data(), s.capacity());
+}
+
 /// Formats rows [first, last) into `buf` (room for them all); returns the bytes written.
 std::size_t format_rows(char* buf, const double* data, std::size_t first, std::size_t last,
                         std::size_t cols) {

@@ -23,14 +23,6 @@ void reserve_large(std::vector<T>& v, std::size_t n) {
   advise_huge_pages(v.data(), v.capacity() * sizeof(T));
 }
 
-/// s.reserve(n), likewise.
-inline void reserve_large(std::string& s, std::size_t n) {
-  if (n <= s.capacity())
-    return;
-  s.reserve(n);
-  advise_huge_pages(s.data(), s.capacity());
-}
-
 /// An uninitialized byte buffer (anonymous memory, huge pages advised).
 class ByteBuffer {
  public:
