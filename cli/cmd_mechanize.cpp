@@ -10,6 +10,7 @@
 #include "memory.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
+#include "strapbench/io/large_buffer.hpp"
 #include "strapbench/io/nav_file.hpp"
 #include "strapbench/io/record_checks.hpp"
 #include "strapbench/io/text_table.hpp"
@@ -22,11 +23,14 @@ namespace {
 constexpr const char* kHelp =
     R"(usage: strapbench mechanize --imu FILE (--init STATE | --init-file FILE) [options]
 
-  --imu FILE        IMU increments: time [s], dtheta_xyz [rad], dvel_xyz [m/s] per line (body FRD)
+  --imu FILE        IMU increments: time [s], dtheta_xyz [rad], dvel_xyz [m/s] per line (body FRD); a
+                    FILE.npy is NumPy's binary format, rows x 7 float64 (io/README.md)
   --init STATE      initial state "t,lat,lon,h,vN,vE,vD,roll,pitch,yaw" [s, deg, deg, m, m/s, deg]
-  --init-file FILE  initial state from the first line of a navigation file (e.g. a reference truth file)
+  --init-file FILE  initial state from the first line of a navigation file (e.g. a reference truth file,
+                    text or .npy)
   --kernel NAME     catalogue kernel (default: seed; `strapbench kernels` lists them)
-  --out FILE        output navigation file (default: standard output), written only when complete
+  --out FILE        output navigation file (default: standard output), written only when complete; a
+                    FILE.npy is written as NumPy's rows x 10 float64
   --max-gap X       reject intervals longer than X times the median interval (default 5)
   --max-rate-dps W  reject samples whose |dtheta|/dt exceeds W deg/s (default 10000: above the catalogue's
                     fastest reference, 3000 deg/s; a spinning projectile's gyro may need more). |dtheta| >= pi
@@ -46,7 +50,7 @@ A warning (once, with the count and the first time) when updates rotate by more 
 Exit codes: 0 done; 1 the navigation went non-finite (the first epoch named, nothing written); 2 bad input.
 
 Output: one line per navigation epoch, the initial one first: time [s], lat, lon [deg], h [m],
-v_N, v_E, v_D [m/s], roll, pitch, yaw [deg], at full precision.
+v_N, v_E, v_D [m/s], roll, pitch, yaw [deg], each the shortest text that reads back bit for bit.
 )";
 
 /// One warning for the updates whose rotation |ϕ| ≈ |ΣΔθ| over their samples exceeds the kernel's bound.
@@ -108,7 +112,7 @@ int cmd_mechanize(int argc, char** argv, int first) {
   const KernelInfo& info = io::require_kernel(kernel, "--kernel");
 
   const io::NavRecord init =
-      init_text ? io::parse_nav_record(*init_text, "--init") : io::read_nav_file(*init_file).front();
+      init_text ? io::parse_nav_record(*init_text, "--init") : io::read_first_nav_record(*init_file);
   io::check_plausible(init, init_text ? "--init" : *init_file + ":1", bounds);
   io::ImuReadOptions read;
   read.t0 = init.t;
@@ -139,7 +143,9 @@ int cmd_mechanize(int argc, char** argv, int first) {
   const auto& samples = in.samples;
   const std::size_t skipped = history ? 1 : 0;  // records before samples[0]
 
-  std::vector<io::NavRecord> epochs{init};
+  std::vector<io::NavRecord> epochs;
+  io::reserve_large(epochs, samples.size() / std::size_t(find_kernel_info(kernel)->samples) + 1);
+  epochs.push_back(init);
   std::size_t used = 0;
   with_kernel(kernel, [&]<class K>() {
     NavState<double> s = io::to_state(init);
@@ -162,11 +168,10 @@ int cmd_mechanize(int argc, char** argv, int first) {
     std::fprintf(stderr, "strapbench mechanize: error: %s\n", why.c_str());
     return 1;
   }
-  const std::string text = io::format_nav(epochs);
   if (out)
-    io::write_file_atomic(*out, text);
+    io::write_nav_file(*out, epochs);
   else
-    std::fputs(text.c_str(), stdout);
+    std::fputs(io::format_nav(epochs).c_str(), stdout);
   return 0;
 }
 

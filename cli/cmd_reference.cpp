@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "memory.hpp"
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/file_format.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/reference/catalogue.hpp"
 #include "strapbench/reference/generator.hpp"
@@ -22,7 +23,7 @@ namespace strapbench::cli {
 namespace {
 constexpr const char* kHelp = R"(usage: strapbench reference list
        strapbench reference MOTION --out DIR [--rate HZ] [--duration S] [--param NAME=VALUE,...]
-                                 [--imu-errors GRADE|FILE --seed S [--vehicle I]]
+                                 [--imu-errors GRADE|FILE --seed S [--vehicle I]] [--format text|npy]
 
 Writes the exact, error-free output of an ideal IMU on an analytic motion:
   DIR/imu.txt    increments per sample (the file `strapbench mechanize --imu` reads), full precision
@@ -42,6 +43,9 @@ Writes the exact, error-free output of an ideal IMU on an analytic motion:
   --seed S             the random generator's seed, 0 to 2^64-1 (required with --imu-errors)
   --vehicle I          which vehicle's draw (default 0)
   --max-memory GB      refuse a run whose estimated memory exceeds this (default: MemAvailable)
+  --format F           text (default: imu.txt, truth.txt, imu_corrupted.txt) or npy (imu.npy, truth.npy,
+                       imu_corrupted.npy: NumPy's binary format, rows x 7 and rows x 10 float64, which
+                       numpy.load reads and mechanize, propagate take as they are; io/README.md)
 )" STRAPBENCH_GRAVITY_HELP R"(  (the model goes into meta.json: earth_model.gravity)
 
 Exit codes: 0 written; 1 the motion's values went non-finite (its parameters overflow the arithmetic: the
@@ -127,6 +131,7 @@ int cmd_reference(int argc, char** argv, int first) {
   const auto vehicle_text = args.get("vehicle");
   apply_gravity_option(args);
   const MemoryLimit limit = MemoryLimit::from(args.get("max-memory"));
+  const io::FileFormat format = io::parse_file_format(args.get_or("format", "text"), "--format");
   args.finish();
   if (!imu_errors && (seed_text || vehicle_text))
     throw io::InputError(std::string(seed_text ? "--seed" : "--vehicle") + ": only with --imu-errors");
@@ -169,24 +174,22 @@ int cmd_reference(int argc, char** argv, int first) {
     if (data.imu.size() >= sensors::kConstantsSample)
       throw io::InputError("--imu-errors: at most 2^32 - 1 samples");
     reference::ExtraOutput extra;
-    extra.file = "imu_corrupted.txt";
-    const std::vector<io::ImuRecord> corrupted =
-        sensors::corrupt_records(data.imu, opt.t0, 1.0 / opt.rate, grade->spec, seed, vehicle);
-    if (const std::string e = first_nonfinite(corrupted, "the corrupted IMU's"); !e.empty()) {
+    extra.file = "imu_corrupted";
+    extra.imu = sensors::corrupt_records(data.imu, opt.t0, 1.0 / opt.rate, grade->spec, seed, vehicle);
+    if (const std::string e = first_nonfinite(extra.imu, "the corrupted IMU's"); !e.empty()) {
       std::fprintf(stderr,
                    "strapbench reference: error: --imu-errors %s: vehicle %llu's draw %s; nothing written\n",
                    imu_errors->c_str(), (unsigned long long)vehicle, e.c_str());
       return 1;
     }
-    extra.content = io::format_imu(corrupted);
-    extra.json = "\"imu_errors\": {\"file\": \"imu_corrupted.txt\", \"seed\": " + std::to_string(seed) +
-                 ", \"vehicle\": " + std::to_string(vehicle) +
-                 ", \"model\": \"NOTES.md section 3, sensors/imu_error.hpp; Philox4x32-10 keyed (seed, "
+    extra.json = "\"imu_errors\": {\"file\": \"imu_corrupted" + std::string(io::extension(format)) +
+                 "\", \"seed\": " + std::to_string(seed) + ", \"vehicle\": " + std::to_string(vehicle) +
+                 ", \"model\": \"NOTES.md section 3, sensors/imu_error.hpp; Philox4x32-7 keyed (seed, "
                  "sample, stream, vehicle)\"" +
                  ", \"grade\": " + sensors::imu_grade_json(*grade, "  ") + "}";
-    reference::write_reference(out, motion, resolved, opt, data, &extra);
+    reference::write_reference(out, motion, resolved, opt, data, &extra, format);
   } else {
-    reference::write_reference(out, motion, resolved, opt, data);
+    reference::write_reference(out, motion, resolved, opt, data, nullptr, format);
   }
   std::fprintf(
       stderr, "strapbench reference: %s, %zu samples at %g Hz (Gauss-Legendre %d x %d per sample) -> %s\n",

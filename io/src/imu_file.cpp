@@ -1,46 +1,139 @@
 #include "strapbench/io/imu_file.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 
+#include "strapbench/io/atomic_file.hpp"
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/file_format.hpp"
+#include "strapbench/io/large_buffer.hpp"
+#include "strapbench/io/npy.hpp"
+#include "strapbench/io/number_text.hpp"
 #include "strapbench/io/record_checks.hpp"
-#include "strapbench/io/text_table.hpp"
+#include "text_rows.hpp"
 
 namespace strapbench::io {
 
-std::vector<ImuRecord> read_imu_file(const std::string& path, const ImuReadOptions& opt) {
+namespace {
+
+constexpr std::array<std::string_view, kImuColumns> kImuNames = {"time",   "dtheta_x", "dtheta_y", "dtheta_z",
+                                                                 "dvel_x", "dvel_y",   "dvel_z"};
+constexpr const char* kImuHeader =
+    "# time[s] dtheta_x dtheta_y dtheta_z [rad] dvel_x dvel_y dvel_z [m/s], body FRD\n";
+
+/// Where a record came from, for messages: a text file's line, or a .npy file's row (from 1).
+struct SourcePlace {
+  const std::string& path;
+  bool npy;
+  std::string at(long k, const std::string& what) const {
+    return npy ? path + ": row " + std::to_string(k) + ": " + what : where(path, k, what);
+  }
+};
+
+/// The checks of one record, in file order (record_checks.hpp: the same reasons as the Python module's):
+/// time increases from t0, and plausibility. With `first_is_history` the first record must lie at t0 and
+/// is checked over the first interval once the second record is known (`finish`).
+class RecordChecks {
+ public:
+  RecordChecks(const SourcePlace& place, const ImuReadOptions& opt)
+      : place_(place), opt_(opt), t_prev_(opt.t0) {}
+  void operator()(long line, const ImuRecord& r, bool first) {
+    if (opt_.first_is_history && first) {
+      if (r.t != opt_.t0) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "field 1 (time): %.17g is not the initial state's time %.17g: with --first-sample "
+                      "history the first record is the sample at t0",
+                      r.t, opt_.t0);
+        throw InputError(place_.at(line, buf));
+      }
+      history_ = r, history_line_ = line;
+      return;
+    }
+    if (const std::string why = imu_sample_problem(r, t_prev_, first, opt_); !why.empty())
+      throw InputError(place_.at(line, why));
+    if (history_line_ > 0) {  // the history record's bounds over the first interval
+      const double dt = r.t - history_.t;
+      if (const std::string why = imu_sample_problem(history_, history_.t - dt, false, opt_); !why.empty())
+        throw InputError(place_.at(history_line_, why));
+      history_line_ = 0;
+    }
+    t_prev_ = r.t;
+  }
+
+ private:
+  const SourcePlace& place_;
+  const ImuReadOptions& opt_;
+  double t_prev_;
+  ImuRecord history_{};
+  long history_line_ = 0;
+};
+
+/// Gaps (record_checks.hpp): `line(i)` is record i's place.
+template <class Line>
+void check_gaps(const SourcePlace& place, const std::vector<ImuRecord>& out, const ImuReadOptions& opt,
+                Line&& line) {
+  if (const auto gap = imu_gap_problem(out, opt.max_gap))
+    throw InputError(place.at(line(gap->index), gap->reason));
+}
+
+std::vector<ImuRecord> read_imu_npy(const std::string& path, const ImuReadOptions& opt) {
+  std::vector<ImuRecord> out;
+  read_npy(path, kImuColumns, [&](std::size_t rows) {
+    reserve_large(out, rows);
+    out.resize(rows);
+    return reinterpret_cast<double*>(out.data());
+  });
+  if (out.empty())
+    detail::throw_no_rows(path);
+  const SourcePlace place{path, true};
+  RecordChecks checks(place, opt);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double* f = reinterpret_cast<const double*>(&out[i]);
+    for (std::size_t c = 0; c < kImuColumns; ++c)
+      if (!std::isfinite(f[c])) {
+        char buf[32];
+        *format_shortest(buf, f[c]) = '\0';
+        throw InputError(place.at(long(i + 1), "field " + std::to_string(c + 1) + " (" +
+                                                   std::string(kImuNames[c]) + "): " + buf +
+                                                   " is not finite"));
+      }
+    checks(long(i + 1), out[i], i == 0);
+  }
+  check_gaps(place, out, opt, [](std::size_t i) { return long(i + 1); });
+  return out;
+}
+
+}  // namespace
+
+std::vector<ImuRecord> parse_imu_text(std::string_view text, const std::string& name,
+                                      const ImuReadOptions& opt) {
   std::vector<ImuRecord> out;
   std::vector<long> lines;
-  double t_prev = opt.t0;
-  read_table(path, {"time", "dtheta_x", "dtheta_y", "dtheta_z", "dvel_x", "dvel_y", "dvel_z"},
-             [&](long line, const std::vector<double>& f) {
-               const ImuRecord r{f[0], {f[1], f[2], f[3]}, {f[4], f[5], f[6]}};
-               if (opt.first_is_history && out.empty()) {
-                 if (r.t != opt.t0) {
-                   char buf[200];
-                   std::snprintf(buf, sizeof buf,
-                                 "field 1 (time): %.17g is not the initial state's time %.17g: with "
-                                 "--first-sample history the first record is the sample at t0",
-                                 r.t, opt.t0);
-                   throw InputError(where(path, line, buf));
-                 }
-                 out.push_back(r);
-                 lines.push_back(line);
-                 return;  // its interval lies before the file: checked below, over the first interval
-               }
-               if (const std::string why = imu_sample_problem(r, t_prev, out.empty(), opt); !why.empty())
-                 throw InputError(where(path, line, why));
-               t_prev = r.t;
-               out.push_back(r);
-               lines.push_back(line);
-             });
-  // The history record's bounds over the first interval (its own began before the file).
-  if (opt.first_is_history && out.size() >= 2)
-    if (const std::string why = imu_sample_problem(out[0], 2 * out[0].t - out[1].t, false, opt); !why.empty())
-      throw InputError(where(path, lines[0], why));
-  if (const auto gap = imu_gap_problem(out, opt.max_gap))
-    throw InputError(where(path, lines[gap->index], gap->reason));
+  // About 150 bytes a line at full precision; a guess, so that a large file is not copied as it grows.
+  reserve_large(out, text.size() / 128 + 16);
+  reserve_large(lines, text.size() / 128 + 16);
+  const SourcePlace place{name, false};
+  RecordChecks checks(place, opt);
+  detail::for_each_row(text, name, kImuNames, [&](long line, const double* f) {
+    ImuRecord r;
+    std::memcpy(&r, f, sizeof r);
+    checks(line, r, out.empty());
+    out.push_back(r);
+    lines.push_back(line);
+  });
+  check_gaps(place, out, opt, [&](std::size_t i) { return lines[i]; });
   return out;
+}
+
+std::vector<ImuRecord> read_imu_file(const std::string& path, const ImuReadOptions& opt) {
+  if (format_of(path) == FileFormat::npy)
+    return read_imu_npy(path, opt);
+  const ByteBuffer text = read_whole_file(path);
+  return parse_imu_text(std::string_view(text.data(), text.size()), path, opt);
 }
 
 ImuWithHistory split_history(const std::vector<ImuRecord>& records, double t0, const std::string& path) {
@@ -55,7 +148,7 @@ ImuWithHistory split_history(const std::vector<ImuRecord>& records, double t0, c
 
 std::vector<Increment<double>> to_increments(const std::vector<ImuRecord>& records, double t0) {
   std::vector<Increment<double>> out;
-  out.reserve(records.size());
+  reserve_large(out, records.size());
   double t_prev = t0;
   for (const auto& r : records) {
     out.push_back({r.dtheta, r.dvel, r.t - t_prev});
@@ -65,14 +158,18 @@ std::vector<Increment<double>> to_increments(const std::vector<ImuRecord>& recor
 }
 
 std::string format_imu(const std::vector<ImuRecord>& records) {
-  std::string s = "# time[s] dtheta_x dtheta_y dtheta_z [rad] dvel_x dvel_y dvel_z [m/s], body FRD\n";
-  char buf[256];
-  for (const auto& r : records) {
-    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", r.t, r.dtheta.x, r.dtheta.y,
-                  r.dtheta.z, r.dvel.x, r.dvel.y, r.dvel.z);
-    s += buf;
-  }
-  return s;
+  return format_table(kImuHeader, reinterpret_cast<const double*>(records.data()), records.size(),
+                      kImuColumns);
+}
+
+void write_imu_file(const std::string& path, const std::vector<ImuRecord>& records) {
+  AtomicFile out(path);
+  const auto* data = reinterpret_cast<const double*>(records.data());
+  if (format_of(path) == FileFormat::npy)
+    write_npy(out, data, records.size(), kImuColumns);
+  else
+    write_table(out, kImuHeader, data, records.size(), kImuColumns);
+  out.commit();
 }
 
 }  // namespace strapbench::io
