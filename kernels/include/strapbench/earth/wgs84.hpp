@@ -114,19 +114,18 @@ inline T gravity_somigliana_free_air_from_sin(const T& sin_lat, const T& h) {
   return mul_add(gamma_0, h * T(-2.0 / kA), gamma_0);
 }
 
-/// Normal gravity γ [m/s²] of the run's model (gravity_model.hpp); WGS84's (above) by default.
+/// Normal gravity γ [m/s²] of the run's model (gravity_model.hpp); WGS84's (above) by default. The other
+/// models are inline but marked unlikely, so that the default's code stays on the hot path; an out-of-line
+/// call there would make the compiler save every live SIMD register around it.
 template <class T>
 inline T gravity_from_sin(const T& sin_lat, const T& h) {
-  switch (gravity_model()) {
-    case GravityModel::grs80_series:
-      return gravity_grs80_series_from_sin(sin_lat, h);
-    case GravityModel::somigliana_free_air:
-      return gravity_somigliana_free_air_from_sin(sin_lat, h);
-    case GravityModel::wgs84:
-      break;
-  }
-  return gravity_wgs84_from_sin(sin_lat, h);
+  const GravityModel model = gravity_model();
+  if (model == GravityModel::wgs84) [[likely]]
+    return gravity_wgs84_from_sin(sin_lat, h);
+  return model == GravityModel::grs80_series ? gravity_grs80_series_from_sin(sin_lat, h)
+                                             : gravity_somigliana_free_air_from_sin(sin_lat, h);
 }
+
 template <class T>
 inline T gravity(const T& lat, const T& h) {
   using std::sin;
