@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scratch_dir.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
 #include "strapbench/io/nav_file.hpp"
@@ -14,33 +15,7 @@ namespace strapbench::io {
 namespace {
 
 namespace fs = std::filesystem;
-
-class IoTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("strapbench_io_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::string p = (dir_ / name).string();
-    std::ofstream(p) << text;
-    return p;
-  }
-  // The message of the InputError that f throws (fails the test if it throws none).
-  template <class F>
-  std::string error_of(F f) {
-    try {
-      f();
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    ADD_FAILURE() << "no InputError";
-    return "";
-  }
-  fs::path dir_;
-};
+using IoTest = test::ScratchDir;  // a scratch directory per test, write(), error_of()
 
 TEST_F(IoTest, ReadsImuWithCommentsCommasAndBlankLines) {
   const auto p = write("imu.txt", "# header\n0.01 1e-3 0 0 0 0 -0.098\n\n0.02,1e-3,0,0,0,0,-0.098  # c\n");

@@ -113,7 +113,8 @@ TEST_F(Npy, ValuesMeetTheTextChecksNamingRowAndField) {
   EXPECT_NE(error_of([&] { read_imu_file(with(0, 0, 0.01), {5.0}); })
                 .find("row 1: field 1 (time): 0.010000 does "
                       "not increase (previous 5.000000, the "
-                      "initial state's time)"),
+                      "initial state's time; a file whose first record lies at t0 needs --first-sample "
+                      "history)"),
             std::string::npos);
   const auto gap = with(11, 0, 0.5);
   EXPECT_NE(

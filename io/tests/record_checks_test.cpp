@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scratch_dir.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
 #include "strapbench/io/record_checks.hpp"
@@ -17,16 +18,7 @@
 namespace strapbench::io {
 namespace {
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
-}
+using test::error_of;
 
 std::vector<ImuRecord> samples() {
   std::vector<ImuRecord> r;

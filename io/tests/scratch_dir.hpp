@@ -16,6 +16,18 @@ namespace strapbench::io::test {
 
 namespace fs = std::filesystem;
 
+/// The message of the InputError that f throws (fails the test if it throws none).
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError";
+  return "";
+}
+
 class ScratchDir : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -33,16 +45,9 @@ class ScratchDir : public ::testing::Test {
     std::ifstream in(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
   }
-  /// The message of the InputError that f throws (fails the test if it throws none).
   template <class F>
   static std::string error_of(F f) {
-    try {
-      f();
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    ADD_FAILURE() << "no InputError";
-    return "";
+    return test::error_of(f);
   }
   fs::path dir_;
 };
