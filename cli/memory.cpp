@@ -3,10 +3,12 @@
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <vector>
 
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/file_format.hpp"
 #include "strapbench/io/text_table.hpp"
 
 namespace strapbench::cli {
@@ -49,6 +51,11 @@ void require_memory(const std::string& what, double need_bytes, const std::strin
 }
 
 std::size_t count_lines(const std::string& path) {
+  if (io::format_of(path) == io::FileFormat::npy) {  // binary: its size over one IMU row bounds its rows
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(path, ec);
+    return ec ? 0 : std::size_t(bytes / (7 * sizeof(double)));
+  }
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f)
     return 0;

@@ -25,6 +25,7 @@ void require_memory(const std::string& what, double need_bytes, const std::strin
 
 /// Lines in a file, counted in 1 MiB reads (no parsing, nothing kept): a reader's record count bound, so
 /// that its memory is known before it allocates. 0 when the file cannot be opened (the reader names that).
+/// A `.npy` IMU file has no lines: its size over one 7-double row bounds its rows instead.
 std::size_t count_lines(const std::string& path);
 
 }  // namespace strapbench::cli

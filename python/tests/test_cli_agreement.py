@@ -77,13 +77,18 @@ def test_propagate_one_stream_per_vehicle_equals_the_cli(flight, tmp_path):
 def test_propagate_non_finite_vehicle_is_named_as_by_the_cli(flight, tmp_path):
     d, imu, truth = flight
     bad = imu.copy()
-    bad[:, 4] = 1e308  # dvel_x: v_N overflows to inf (propagate, like the CLI, does not bound increments)
+    # dvel_x 8e305 m/s per 5 ms sample: 1.6e308 m/s2, inside a --max-accel of 1.7e308 (the CLI bounds each
+    # sample; the module's propagate takes increments as they are), and v_N overflows after ~225 samples.
+    bad[:, 4] = 8e305
     path = save_imu(tmp_path / "bad.txt", bad)
-    p = run_cli("propagate", "--init", init_text(truth[0]), "--n", 3, "--imu", path, check=False)
-    assert p.returncode == 1
+    p = run_cli("propagate", "--init", init_text(truth[0]), "--n", 3, "--imu", path, "--max-accel", "1.7e308",
+                check=False)
+    assert p.returncode == 1, p.stderr
     cli = p.stderr.strip().splitlines()[-1].split("propagate: ", 1)[1]
     with pytest.raises(strapbench.NonFiniteError) as e:
         strapbench.propagate(bad, truth[0], n=3)
-    assert str(e.value).startswith(cli)
+    # The same count and list; the CLI goes on with where it found the first, the module with how to
+    # get the states anyway.
+    assert cli.split(";")[0] == str(e.value).split(" (")[0]
     finals = strapbench.propagate(bad, truth[0], n=3, allow_nonfinite=True)
     assert not np.isfinite(finals).all()
