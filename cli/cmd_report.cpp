@@ -191,8 +191,10 @@ int cmd_report(int argc, char** argv, int first) {
   progress("wrote " + (out / "report.md").string() +
            ", results.json, runs.csv, orders.csv, closed_forms.csv, sculling_forms.csv, cost.json" +
            (ctx.plots.empty() ? std::string() : ", " + std::to_string(ctx.plots.size()) + " plots") + " in " +
-           std::to_string(int(m.total_seconds + 0.5)) +
-           " s; unexplained mismatches: " + std::to_string(a.unexplained));
+           std::to_string(int(m.total_seconds + 0.5)) + " s; unexplained mismatches: " +
+           std::to_string(a.unexplained) + "; non-finite runs (diverged kernels, listed in report.md): " +
+           std::to_string(std::count_if(m.runs.begin(), m.runs.end(),
+                                        [](const validate::RunResult& r) { return !r.nav.finite; })));
   return 0;
 }
 

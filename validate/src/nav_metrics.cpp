@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace strapbench::validate {
 
@@ -34,7 +35,10 @@ void NavAccumulator::add(double t, const NavErrors& e) {
   sum2_.horiz_m += e.horiz_m * e.horiz_m;
   sum2_.vert_m += e.vert_m * e.vert_m;
   NavErrors copy = e;
-  for_each_error(copy, [&](double v) { m_.finite = m_.finite && std::isfinite(v); });
+  bool finite = true;
+  for_each_error(copy, [&](double v) { finite = finite && std::isfinite(v); });
+  if (!finite && m_.finite)
+    m_.finite = false, m_.nonfinite_t = t;
   ++count_;
   if (stride_ > 0 && count_ % stride_ == 0)
     m_.series.push_back({t, e.att_rad, e.vel_mps, std::hypot(e.horiz_m, e.vert_m)});
@@ -61,6 +65,14 @@ NavMetrics NavAccumulator::finish(double run_seconds) {
     m_.horiz_drift_m_h = last_.horiz_m / hours;
   }
   m_.updates = count_;
+  // A diverged run's error is unbounded: +inf, not the maxima of its epochs before (std::max passes NaN
+  // over), so that no table, fit or recommendation takes it for an accurate run.
+  if (!m_.finite) {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    for (ErrorStats* st : {&m_.att_rad, &m_.heading_rad, &m_.vel_mps, &m_.horiz_m, &m_.vert_m})
+      *st = {kInf, kInf, kInf};
+    m_.att_drift_deg_h = m_.heading_drift_deg_h = m_.vel_drift_mps_h = m_.horiz_drift_m_h = kInf;
+  }
   return std::move(m_);
 }
 

@@ -26,7 +26,7 @@ std::string f(const char* fmt, double x) {
   return b;
 }
 std::string e1(double x) {
-  return f("%.1e", x);
+  return std::isfinite(x) ? f("%.1e", x) : "diverged";  // a non-finite run's statistics are +inf
 }
 std::string name(int k) {
   return std::string(kernel_table()[k].info->name);
@@ -74,6 +74,25 @@ std::string report_markdown(const MatrixResults& m, const Analysis& a, const Rep
   for (const MotionCase& c : m.spec.cases)
     o += "| " + c.id + " | " + c.motion + " | " + (c.params.empty() ? "defaults" : c.params) + " | " +
          f("%g", c.duration) + " | " + f("%g", c.t0) + " | " + c.what + " |\n";
+
+  // Non-finite runs: a finding about a kernel (its error is unbounded there), said before any table.
+  std::vector<const RunResult*> diverged;
+  for (const RunResult& r : m.runs)
+    if (!r.nav.finite)
+      diverged.push_back(&r);
+  o += "\n## Runs that went non-finite\n\n";
+  if (diverged.empty()) {
+    o += "None: every run's errors are finite at every epoch.\n";
+  } else {
+    o +=
+        std::to_string(diverged.size()) +
+        " runs went non-finite: their errors are \"diverged\" in the tables below (null in results.json), "
+        "and no order fit or recommendation uses them.\n\n| kernel | case | IMU rate [Hz] | first non-finite "
+        "epoch t [s] | kernel's max\\|ϕ\\| per update [rad] |\n|---|---|---|---|---|\n";
+    for (const RunResult* r : diverged)
+      o += "| " + name(r->kernel) + " | " + m.spec.cases[r->case_index].id + " | " + hz(r->imu_rate) + " | " +
+           f("%.6g", r->nav.nonfinite_t) + " | " + f("%g", table[r->kernel].info->max_phi) + " |\n";
+  }
 
   // Headline: per case, the seed against the best kernel, at equal IMU rate and at equal update rate.
   for (int view = 0; view < 2; ++view) {

@@ -3,10 +3,12 @@
 // they should hold; the sculling drifts against theirs (theory.hpp) on the default sculling case and on one
 // where the gravity reaction alone drives it (A = 0: B = −γθ0); the declared orders recovered by the fit;
 // sculling orders and the rotation-term finding;
-// every run the matrix claims present and finite; the Pareto front and the recommendation on synthetic data.
+// every run the matrix claims present and finite; the Pareto front and the recommendation on synthetic data;
+// a diverged run unbounded, never best, and listed in the report.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -15,6 +17,7 @@
 #include "strapbench/validate/analysis.hpp"
 #include "strapbench/validate/kernel_table.hpp"
 #include "strapbench/validate/matrix.hpp"
+#include "strapbench/validate/report_files.hpp"
 
 namespace strapbench::validate {
 namespace {
@@ -183,6 +186,54 @@ TEST(Analysis, ParetoFrontAndRecommendationOnSyntheticRuns) {
   EXPECT_EQ(a.recommendations[0].run, 0);   // 1e-4 rad, 1e-2 m/s: the cheapest
   EXPECT_EQ(a.recommendations[1].run, 2);   // 1e-6 rad, 1e-4 m/s
   EXPECT_EQ(a.recommendations[2].run, -1);  // 1e-8 rad: none
+}
+
+TEST(NavAccumulator, ADivergedRunIsUnboundedFromItsFirstNonFiniteEpoch) {
+  NavAccumulator acc(3, 0);
+  const double nan = std::nan("");
+  acc.add(1.0, {1e-3, 1e-3, 1e-2, 1.0, 1.0});
+  acc.add(2.0, {nan, 1e-3, nan, nan, nan});  // std::max(1e-3, NaN) is 1e-3: the maxima alone hide it
+  acc.add(3.0, {2e-3, 2e-3, 2e-2, 2.0, 2.0});
+  const NavMetrics n = acc.finish(3.0);
+  EXPECT_FALSE(n.finite);
+  EXPECT_EQ(n.nonfinite_t, 2.0);
+  for (double x :
+       {n.att_rad.max, n.att_rad.rms, n.vel_mps.max, n.horiz_m.final, n.vert_m.max, n.att_drift_deg_h})
+    EXPECT_EQ(x, std::numeric_limits<double>::infinity());
+}
+
+TEST(Analysis, ADivergedRunIsNeitherBestNorRecommendedAndTheReportListsIt) {
+  MatrixResults m;
+  m.spec.preset = "synthetic";
+  m.spec.cases = {{"c", "stationary", "", "", 1.0}};
+  m.spec.rates = {100};
+  m.spec.nav_rates = {100};
+  const int seed = kernel_index("seed"), quat4 = kernel_index("quat4");
+  m.kernels = {seed, quat4};
+  for (int k : {seed, quat4}) {
+    NavAccumulator acc(2, 0);
+    acc.add(0.5, {1e-6, 1e-6, 1e-5, 1e-4, 1e-4});
+    acc.add(0.75, {k == quat4 ? std::nan("") : 1e-6, 1e-6, 1e-5, 1e-4, 1e-4});  // quat4 diverges at 0.75 s
+    RunResult r;
+    r.kernel = k;
+    r.imu_rate = r.nav_rate = 100;
+    r.imu_view = r.nav_view = true;
+    r.flops_per_second = k == quat4 ? 1.0 : 2.0;  // the diverged run is the cheaper
+    r.nav = acc.finish(1.0);
+    m.runs.push_back(r);
+  }
+  const Analysis a = analyse(m);
+  for (const Recommendation& rec : a.recommendations)
+    EXPECT_NE(rec.run, 1) << rec.need;
+  ASSERT_FALSE(a.recommendations.empty());
+  EXPECT_EQ(a.recommendations[0].run, 0);
+  const std::string md = report_markdown(m, a, ReportContext{"strapbench report", "test", {}, {}, "none"});
+  const auto section = md.find("## Runs that went non-finite");
+  ASSERT_NE(section, std::string::npos);
+  EXPECT_NE(md.find("| quat4 | c | 100 | 0.75 |", section), std::string::npos) << md.substr(section, 600);
+  EXPECT_EQ(md.find("| seed | c | 100 |", section), std::string::npos);
+  // The headline's best attitude is the seed's finite run, not the diverged one.
+  EXPECT_NE(md.find("(seed)"), std::string::npos);
 }
 
 }  // namespace

@@ -29,7 +29,8 @@ struct NavMetrics {
   double vel_drift_mps_h = 0;      ///< final velocity error / run time [m/s per h]
   double horiz_drift_m_h = 0;      ///< final horizontal error / run time [m/h]
   long updates = 0;
-  bool finite = true;  ///< every epoch's errors finite
+  bool finite = true;      ///< every epoch's errors finite; if not, every statistic above is +inf
+  double nonfinite_t = 0;  ///< the first epoch whose errors are not finite [s] (when !finite)
   std::vector<SeriesPoint> series;
 };
 
