@@ -75,8 +75,8 @@ struct Vehicle {
 
 /// Refuses, before anything is allocated, a run whose memory would exceed the limit: per vehicle its initial
 /// record, its state rows in the engine and a copy, a block of increments and its IMU stream (per-vehicle
-/// files), plus the shared IMU stream and the --out buffer. With MPI ranks, `n_total` is the run's vehicles
-/// and `mine` this rank's (the memory is this machine's).
+/// files), plus the shared IMU stream, its block (one pack: batch/increment_block.hpp) and the --out buffer.
+/// With MPI ranks, `n_total` is the run's vehicles and `mine` this rank's (the memory is this machine's).
 void check_memory(std::size_t n_total, std::size_t mine, int samples, std::size_t block, double imu_samples,
                   bool shared, double buffer, const MemoryLimit& limit) {
   const std::size_t n = mine;
@@ -84,14 +84,16 @@ void check_memory(std::size_t n_total, std::size_t mine, int samples, std::size_
   const double fixed = double(sizeof(io::NavRecord)) +
                        2.0 * 8.0 * double(batch::field_count<NavState<double>>() + 1) +
                        (shared ? 0.0 : per_sample * imu_samples / std::max<double>(1.0, double(n)));
-  const double per_epoch = 8.0 * samples * double(batch::field_count<Increment<double>>());
-  const double once = (shared ? per_sample * imu_samples : 0.0) + buffer;
+  const double lane_epoch = 8.0 * samples * double(batch::field_count<Increment<double>>());
+  const double per_epoch = shared ? 0.0 : lane_epoch;  // per vehicle
+  const double once =
+      (shared ? per_sample * imu_samples + lane_epoch * double(batch::kPack * block) : 0.0) + buffer;
   const double need = once + double(n) * (fixed + per_epoch * double(block));
   char detail[200];
   std::snprintf(detail, sizeof detail, "%s%.0f B per vehicle, and %.0f B per epoch of --block %zu",
                 n == n_total ? "" : ("this rank's " + std::to_string(n) + " vehicles; ").c_str(), fixed,
                 per_epoch, block);
-  const double fit = ((limit.bytes - once) / double(n) - fixed) / per_epoch;
+  const double fit = shared ? 0.0 : ((limit.bytes - once) / double(n) - fixed) / per_epoch;
   require_memory("--n " + std::to_string(n_total), need, detail, limit,
                  fit >= 1 ? "--block " + std::to_string(std::size_t(fit)) + " would fit"
                           : "no --block fits: fewer vehicles per run");
@@ -237,8 +239,8 @@ int propagate(std::size_t n_total, std::size_t first, const std::vector<io::NavR
   for (std::size_t e0 = 0; n > 0 && e0 < epochs;) {
     const std::size_t next_output = std::min(epochs, (e0 / stride + 1) * stride);
     const std::size_t ne = std::min(chunk, next_output - e0);
-    if (in.epochs() != ne)
-      in = b.make_increments(ne);  // one block, reused: allocated at most three times
+    if (in.epochs() != ne)  // one block, reused: allocated at most three times; one pack for a shared stream
+      in = shared ? b.make_shared_increments(ne) : b.make_increments(ne);
     for (std::size_t k = 0; k < ne * S; ++k) {
       if (shared) {
         in.set_all(k, incs[0][e0 * S + k]);

@@ -163,10 +163,14 @@ TEST_F(Cli, EdgesGiveNamedErrorsNotSilentNaN) {
   const Result big = run("propagate " + init_ + " --n 100000000000 --imu " + path("imu.txt"));
   EXPECT_EQ(big.code, 2);
   EXPECT_NE(big.err.find("--n 100000000000: the run needs about"), std::string::npos) << big.err;
+  // A shared stream's block is one pack (batch/increment_block.hpp): 5·10^4 vehicles need ~35 MB of states
+  // and no per-vehicle block; 10^6 need ~0.7 GB, and no --block helps.
+  EXPECT_EQ(run("propagate " + init_ + " --n 50000 --imu " + path("imu.txt") + " --max-memory 0.1").code, 0);
   const Result capped =
-      run("propagate " + init_ + " --n 100000 --imu " + path("imu.txt") + " --max-memory 0.1");
+      run("propagate " + init_ + " --n 1000000 --imu " + path("imu.txt") + " --max-memory 0.1");
   EXPECT_EQ(capped.code, 2);
-  EXPECT_NE(capped.err.find("of --max-memory; --block 5 would fit"), std::string::npos) << capped.err;
+  EXPECT_NE(capped.err.find("of --max-memory; no --block fits: fewer vehicles per run"), std::string::npos)
+      << capped.err;
   EXPECT_EQ(run("propagate " + init_ + " --n 10 --imu " + path("imu.txt") + " --threads 0").code, 0);
   const Result deep = run("propagate --init 0,45,10,-7000000,0,0,0,0,0,0 --n 2 --imu " + path("imu.txt"));
   EXPECT_EQ(deep.code, 2);

@@ -273,5 +273,36 @@ TEST(Batch, PaddingLanesStayFiniteAndStorageIsAligned) {
   EXPECT_LT(std::abs(rest.lat), 1e-9);
 }
 
+TEST(Batch, ASharedBlockGivesTheBitsOfOneBlockPerVehicle) {
+  for_each_kernel([]<class K>() {
+    constexpr std::size_t n = 21, epochs = 12;  // a tail pack of 5 lanes
+    std::vector<NavState<double>> init;
+    for (std::size_t i = 0; i < n; ++i)
+      init.push_back(vehicle_initial(i));
+    for (Order order : {Order::epoch_major, Order::vehicle_major})
+      for (int threads : {1, 2}) {
+        const batch::BatchOptions opt{.threads = threads, .min_packs_per_thread = 1};
+        VehicleBatch<K> each(init, opt), shared(init, opt);
+        auto in_each = each.make_increments(epochs);
+        auto in_shared = shared.make_shared_increments(epochs);
+        ASSERT_TRUE(in_shared.is_shared());
+        EXPECT_EQ(in_shared.stored_packs(), 1u);
+        for (std::size_t k = 0; k < in_each.samples(); ++k) {
+          in_each.set_all(k, vehicle_increment(2, k));  // the tumbling-and-sculling stream
+          in_shared.set_all(k, vehicle_increment(2, k));
+        }
+        for (std::size_t i : {std::size_t(0), std::size_t(9), n - 1}) {
+          const Increment<double> a = in_shared.get(i, 5), b = in_each.get(i, 5);
+          EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << i;
+        }
+        each.run(in_each, order);
+        shared.run(in_shared, order);
+        EXPECT_EQ(flatten(shared.states()), flatten(each.states()))
+            << K::kInfo.name << " order " << int(order);
+        EXPECT_EQ(shared.nonfinite_count(), 0u);
+      }
+  });
+}
+
 }  // namespace
 }  // namespace strapbench

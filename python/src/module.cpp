@@ -191,8 +191,9 @@ py::object propagate(const py::handle& imu, const py::handle& init, const std::s
   t["total_s"] = time.total;
   t["epochs"] = used / std::size_t(io::require_kernel(kernel, "kernel").samples);
   t["vehicles"] = vehicles;
-  t["block"] =
-      opt.block ? opt.block : python::auto_block(vehicles, io::require_kernel(kernel, "kernel").samples);
+  t["block"] = opt.block ? opt.block
+                         : python::auto_block(streams.streams == 1 ? 1 : vehicles,
+                                              io::require_kernel(kernel, "kernel").samples);
   return py::make_tuple(result, t);
 }
 

@@ -37,13 +37,14 @@ std::size_t run_batch(const ImuStreams& imu, std::span<const io::NavRecord> init
   states = {};
 
   // The one transpose: each block of epochs from the streams' records into the engine's layout.
-  const std::size_t chunk = opt.block ? opt.block : auto_block(n, int(S));
+  // A shared stream's block is one pack whatever n (increment_block.hpp): sized as for one pack.
+  const std::size_t chunk = opt.block ? opt.block : auto_block(imu.streams == 1 ? 1 : n, int(S));
   const auto t0 = std::chrono::steady_clock::now();
   batch::IncrementBlock in;
   for (std::size_t e0 = 0; n > 0 && e0 < epochs; e0 += chunk) {
     const std::size_t ne = std::min(chunk, epochs - e0);
-    if (in.epochs() != ne)
-      in = b.make_increments(ne);  // one block, reused: allocated at most twice
+    if (in.epochs() != ne)  // one block, reused: allocated at most twice; one pack for a shared stream
+      in = imu.streams == 1 ? b.make_shared_increments(ne) : b.make_increments(ne);
     if (imu.streams == 1) {
       for (std::size_t k = 0; k < ne * S; ++k)
         in.set_all(k, increment(imu.stream(0), e0 * S + k, init(0).t));

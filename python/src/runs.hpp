@@ -41,9 +41,9 @@ struct PropagateOptions {
 };
 
 /// Epochs per block when none is asked for: a block of about 4 MiB, so that the transpose writes it into
-/// the cache the engine then reads it from (at least 8 epochs, at most 256, the CLI's default). Measured,
-/// seed, 10^4 vehicles, one thread: the call took 1.07-1.12x the engine alone with blocks of 8 or 16 epochs,
-/// 2.4x with 256 (python/README.md).
+/// the cache the engine then reads it from (at least 8 epochs, at most 256, the CLI's default). A shared
+/// stream's block stores one pack whatever the vehicles (batch/increment_block.hpp): pass 1 for them, and
+/// it gets 256 epochs, the fewest reloads of the engine's states (python/README.md).
 std::size_t auto_block(std::size_t vehicles, int samples_per_epoch);
 
 /// One IMU stream shared by every vehicle (`streams` = 1) or one per vehicle, `samples` records each,

@@ -83,6 +83,10 @@ class VehicleBatch {
 
   /// An increment block shaped for this batch and kernel: `epochs` updates, kSamples samples each.
   IncrementBlock make_increments(std::size_t epochs) const { return IncrementBlock(n_, epochs, kSamples); }
+  /// One stream for every vehicle (increment_block.hpp: set_all only, one pack stored).
+  IncrementBlock make_shared_increments(std::size_t epochs) const {
+    return IncrementBlock::shared(n_, epochs, kSamples);
+  }
 
   /// Epoch-major: every vehicle one navigation update with the samples of `epoch` in `in`.
   void step(const IncrementBlock& in, std::size_t epoch = 0) { advance(in, epoch, 1); }
