@@ -7,9 +7,10 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
+#include <utility>
 
 #include "strapbench/convert/attitude.hpp"
-#include "strapbench/io/atomic_file.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/file_format.hpp"
 #include "strapbench/io/large_buffer.hpp"
@@ -18,6 +19,7 @@
 #include "strapbench/io/record_checks.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "text_rows.hpp"
+#include "write_rows.hpp"
 
 namespace strapbench::io {
 
@@ -26,6 +28,17 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr std::array<std::string_view, kNavColumns> kNavNames = {"time", "lat", "lon",  "h",     "v_N",
                                                                  "v_E",  "v_D", "roll", "pitch", "yaw"};
 constexpr const char* kNavHeader = "# time[s] lat lon [deg] h[m] v_N v_E v_D [m/s] roll pitch yaw [deg]\n";
+constexpr std::size_t kGpsColumns = 11;
+constexpr std::array<std::string_view, kGpsColumns> kGpsNames = {"week", "sow", "lat",  "lon",   "h",  "v_N",
+                                                                 "v_E",  "v_D", "roll", "pitch", "yaw"};
+constexpr const char* kGpsHeader =
+    "# GPS week, seconds of week [s], lat lon [deg] h[m] v_N v_E v_D [m/s] roll pitch yaw [deg] (KF-GINS)\n";
+
+std::string shortest(double x) {
+  char buf[kMaxDoubleChars + 1];
+  *format_shortest(buf, x) = '\0';
+  return buf;
+}
 
 NavRecord from_fields(const double* f) {
   NavRecord r;
@@ -33,7 +46,7 @@ NavRecord from_fields(const double* f) {
   return r;
 }
 
-/// A .npy file's records, each checked as a text line is: finite fields, |lat| <= 90.
+/// A .npy file's records, each checked as a text line is (record_checks.hpp), at "file: row R" (from 1).
 std::vector<NavRecord> read_nav_npy(const std::string& path, std::size_t max_rows) {
   std::vector<NavRecord> out;
   read_npy(
@@ -45,20 +58,8 @@ std::vector<NavRecord> read_nav_npy(const std::string& path, std::size_t max_row
       },
       max_rows);
   if (out.empty())
-    throw InputError(where(path, 0, "no data rows"));
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const double* f = reinterpret_cast<const double*>(&out[i]);
-    const std::string row = path + ": row " + std::to_string(i + 1) + ": ";
-    for (std::size_t c = 0; c < kNavColumns; ++c)
-      if (!std::isfinite(f[c])) {
-        char buf[32];
-        *format_shortest(buf, f[c]) = '\0';
-        throw InputError(row + "field " + std::to_string(c + 1) + " (" + std::string(kNavNames[c]) +
-                         "): " + buf + " is not finite");
-      }
-    if (const std::string why = nav_record_problem(out[i]); !why.empty())
-      throw InputError(row + why);
-  }
+    detail::throw_no_rows(path);
+  check_nav_records(out, [&](std::size_t i) { return path + ": row " + std::to_string(i + 1); });
   return out;
 }
 
@@ -100,6 +101,95 @@ std::vector<NavRecord> parse_nav_text(std::string_view text, const std::string& 
   return out;
 }
 
+/// The field count of the first data line of `text` and its line number (0 fields: no data line).
+std::pair<std::size_t, long> first_line_fields(std::string_view text) {
+  long line = 0;
+  for (std::size_t at = 0; at < text.size();) {
+    ++line;
+    std::size_t eol = text.find('\n', at);
+    if (eol == std::string_view::npos)
+      eol = text.size();
+    std::string_view s = text.substr(at, eol - at);
+    s = s.substr(0, std::min(s.find('#'), s.size()));
+    std::size_t fields = 0;
+    for (std::size_t i = 0; i < s.size();) {
+      while (i < s.size() && detail::is_sep(s[i]))
+        ++i;
+      if (i == s.size())
+        break;
+      ++fields;
+      while (i < s.size() && !detail::is_sep(s[i]))
+        ++i;
+    }
+    if (fields > 0)
+      return {fields, line};
+    at = eol + 1;
+  }
+  return {0, 0};
+}
+
+/// text or kf_gins by the first data line's column count; InputError for any other count.
+FileFormat detect_text_format(std::string_view text, const std::string& path) {
+  const auto [fields, line] = first_line_fields(text);
+  if (fields == 0)
+    detail::throw_no_rows(path);
+  if (fields == kNavColumns)
+    return FileFormat::text;
+  if (fields == kGpsColumns)
+    return FileFormat::kf_gins;
+  throw InputError(
+      where(path, line,
+            "expected 10 columns (strapbench: time, lat, lon, h, v_N, v_E, v_D, roll, pitch, yaw) or "
+            "11 (KF-GINS: GPS week, seconds of week, then the same nine), got " +
+                std::to_string(fields)));
+}
+
+/// The 11-column records of `text`: week whole, >= 0 and never decreasing; seconds of week in
+/// [0, 604800); |lat| <= 90; times through `clock`.
+std::vector<NavRecord> parse_gps_text(std::string_view text, const std::string& path, GpsClock& clock) {
+  std::vector<NavRecord> out;
+  reserve_large(out, text.size() / 180 + 16);
+  double week_prev = 0.0;
+  long line_prev = 0;
+  detail::for_each_row(text, path, kGpsNames, [&](long line, const double* f) {
+    if (!(f[0] >= 0.0 && f[0] == std::floor(f[0]) && f[0] < 2147483648.0))
+      throw InputError(
+          where(path, line, "field 1 (week): " + shortest(f[0]) + " is not a whole number >= 0"));
+    if (!(f[1] >= 0.0 && f[1] < kSecondsPerWeek))
+      throw InputError(where(path, line,
+                             "field 2 (sow): " + shortest(f[1]) +
+                                 " s is outside [0, 604800): past the end of a week its number rolls over"));
+    if (line_prev > 0 && f[0] < week_prev)
+      throw InputError(where(path, line,
+                             "field 1 (week): " + shortest(f[0]) + " decreases (line " +
+                                 std::to_string(line_prev) + " has week " + shortest(week_prev) + ")"));
+    week_prev = f[0], line_prev = line;
+    NavRecord r;
+    r.t = clock.to_t(long(f[0]), f[1]);
+    std::memcpy(&r.lat_deg, f + 2, (kNavColumns - 1) * sizeof(double));
+    if (const std::string why = nav_record_problem(r, 3); !why.empty())
+      throw InputError(where(path, line, why));
+    out.push_back(r);
+  });
+  return out;
+}
+
+/// A forced format against the file's name: npy only for a `.npy` name, the text formats only for another.
+void check_read_format(FileFormat f, const std::string& path) {
+  const bool npy_name = format_of(path) == FileFormat::npy;
+  if (f == FileFormat::npy && !npy_name)
+    throw InputError(where(path, 0, "read as npy, but the name does not end in .npy"));
+  if (f != FileFormat::npy && npy_name)
+    throw InputError(where(
+        path, 0, std::string("read as ") + format_name(f) + ", but the name ends in .npy (NumPy's format)"));
+}
+
+std::vector<NavRecord> parse_text(std::string_view text, const std::string& path, GpsClock& clock,
+                                  std::optional<FileFormat> format) {
+  const FileFormat f = format ? *format : detect_text_format(text, path);
+  return f == FileFormat::kf_gins ? parse_gps_text(text, path, clock) : parse_nav_text(text, path);
+}
+
 }  // namespace
 
 NavRecord to_record(double t, const NavState<double>& s) {
@@ -121,17 +211,42 @@ NavRecord parse_nav_record(std::string_view text, const std::string& what) {
   return r;
 }
 
-std::vector<NavRecord> read_nav_file(const std::string& path) {
+std::vector<NavRecord> read_nav_file(const std::string& path, GpsClock& clock,
+                                     std::optional<FileFormat> format) {
+  if (format)
+    check_read_format(*format, path);
   if (format_of(path) == FileFormat::npy)
     return read_nav_npy(path, 0);
   const ByteBuffer text = read_whole_file(path);
-  return parse_nav_text(std::string_view(text.data(), text.size()), path);
+  return parse_text(std::string_view(text.data(), text.size()), path, clock, format);
+}
+
+std::vector<NavRecord> read_nav_file(const std::string& path) {
+  GpsClock clock;
+  return read_nav_file(path, clock);
+}
+
+NavRecord read_first_nav_record(const std::string& path, GpsClock& clock, std::optional<FileFormat> format) {
+  if (format)
+    check_read_format(*format, path);
+  if (format_of(path) == FileFormat::npy)
+    return read_nav_npy(path, 1).front();
+  return parse_text(first_data_line(path), path, clock, format).front();
 }
 
 NavRecord read_first_nav_record(const std::string& path) {
+  GpsClock clock;
+  return read_first_nav_record(path, clock);
+}
+
+FileFormat nav_format_of(const std::string& path, std::optional<FileFormat> format) {
+  if (format) {
+    check_read_format(*format, path);
+    return *format;
+  }
   if (format_of(path) == FileFormat::npy)
-    return read_nav_npy(path, 1).front();
-  return parse_nav_text(first_data_line(path), path).front();
+    return FileFormat::npy;
+  return detect_text_format(first_data_line(path), path);
 }
 
 void check_plausible(const NavRecord& r, const std::string& what, const StateBounds& b) {
@@ -149,19 +264,46 @@ void check_plausible(const NavRecord& r, const std::string& what, const StateBou
   }
 }
 
-std::string format_nav(const std::vector<NavRecord>& records) {
+namespace {
+/// The records as 11 columns (week, seconds of week through `clock`, then the nine); `what` names the
+/// destination in an error.
+std::vector<double> gps_rows(const std::vector<NavRecord>& records, const GpsClock& clock,
+                             const std::string& what) {
+  std::vector<double> rows;
+  reserve_large(rows, records.size() * kGpsColumns);
+  for (const NavRecord& r : records) {
+    const GpsTime g = clock.to_gps(r.t, what);
+    rows.push_back(double(g.week));
+    rows.push_back(g.sow);
+    rows.insert(rows.end(), &r.lat_deg, &r.lat_deg + (kNavColumns - 1));
+  }
+  return rows;
+}
+}  // namespace
+
+std::string format_nav(const std::vector<NavRecord>& records, FileFormat format, const GpsClock& clock) {
+  if (format == FileFormat::npy)
+    throw std::logic_error("format_nav: .npy is binary, not text");
+  if (format == FileFormat::kf_gins) {
+    const std::vector<double> rows = gps_rows(records, clock, "kf-gins output");
+    return format_table(kGpsHeader, rows.data(), records.size(), kGpsColumns);
+  }
   return format_table(kNavHeader, reinterpret_cast<const double*>(records.data()), records.size(),
                       kNavColumns);
 }
 
 void write_nav_file(const std::string& path, const std::vector<NavRecord>& records) {
-  AtomicFile out(path);
-  const auto* data = reinterpret_cast<const double*>(records.data());
-  if (format_of(path) == FileFormat::npy)
-    write_npy(out, data, records.size(), kNavColumns);
-  else
-    write_table(out, kNavHeader, data, records.size(), kNavColumns);
-  out.commit();
+  detail::write_rows(path, kNavHeader, reinterpret_cast<const double*>(records.data()), records.size(),
+                     kNavColumns);
+}
+
+void write_nav_file(const std::string& path, const std::vector<NavRecord>& records, FileFormat format,
+                    const GpsClock& clock) {
+  check_format_path(format, path, path);
+  if (format != FileFormat::kf_gins)
+    return write_nav_file(path, records);
+  const std::vector<double> rows = gps_rows(records, clock, path);
+  detail::write_rows(path, kGpsHeader, rows.data(), records.size(), kGpsColumns);
 }
 
 }  // namespace strapbench::io

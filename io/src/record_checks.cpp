@@ -80,6 +80,32 @@ std::string imu_sample_problem(const ImuRecord& r, double t_prev, bool first, co
   return {};
 }
 
+std::optional<ImuProblem> ImuSampleChecks::operator()(const ImuRecord& r) {
+  const std::size_t k = count_++;
+  if (opt_.first_is_history && k == 0) {
+    if (r.t != opt_.t0) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "field 1 (time): %.17g is not the initial state's time %.17g: with --first-sample "
+                    "history the first record is the sample at t0",
+                    r.t, opt_.t0);
+      return ImuProblem{0, buf};
+    }
+    history_ = r, history_pending_ = true;
+    return std::nullopt;
+  }
+  if (std::string why = imu_sample_problem(r, t_prev_, k == 0, opt_); !why.empty())
+    return ImuProblem{k, std::move(why)};
+  if (history_pending_) {  // the history record's bounds over the first interval
+    history_pending_ = false;
+    const double dt = r.t - history_.t;
+    if (std::string why = imu_sample_problem(history_, history_.t - dt, false, opt_); !why.empty())
+      return ImuProblem{0, std::move(why)};
+  }
+  t_prev_ = r.t;
+  return std::nullopt;
+}
+
 std::optional<ImuGap> imu_gap_problem(std::span<const ImuRecord> records, double max_gap) {
   // Gaps: an interval far longer than the typical one means lost samples, whose increments are missing
   // from the data; integrating across them silently would be wrong.
@@ -103,9 +129,9 @@ std::optional<ImuGap> imu_gap_problem(std::span<const ImuRecord> records, double
   return std::nullopt;
 }
 
-std::string nav_record_problem(const NavRecord& r) {
+std::string nav_record_problem(const NavRecord& r, int lat_field) {
   if (std::abs(r.lat_deg) > 90.0)
-    return "field 2 (lat): outside [-90, 90] deg";
+    return "field " + std::to_string(lat_field) + " (lat): outside [-90, 90] deg";
   return {};
 }
 
@@ -113,16 +139,14 @@ void check_imu_records(std::span<const ImuRecord> records, const ImuReadOptions&
   static_assert(sizeof(ImuRecord) == 7 * sizeof(double), "a record is its doubles");
   if (records.empty())
     throw InputError(place(0) + ": no samples");
-  double t_prev = opt.t0;
+  ImuSampleChecks checks(opt);
   for (std::size_t i = 0; i < records.size(); ++i) {
     const ImuRecord& r = records[i];
     const double values[7] = {r.t, r.dtheta.x, r.dtheta.y, r.dtheta.z, r.dvel.x, r.dvel.y, r.dvel.z};
-    std::string why = nonfinite_field(values, kImuNames);
-    if (why.empty())
-      why = imu_sample_problem(r, t_prev, i == 0, opt);
-    if (!why.empty())
+    if (const std::string why = nonfinite_field(values, kImuNames); !why.empty())
       throw InputError(place(i) + ": " + why);
-    t_prev = r.t;
+    if (const auto problem = checks(r))
+      throw InputError(place(problem->index) + ": " + problem->reason);
   }
   if (const auto gap = imu_gap_problem(records, opt.max_gap))
     throw InputError(place(gap->index) + ": " + gap->reason);

@@ -103,10 +103,10 @@ TEST_F(Npy, ValuesMeetTheTextChecksNamingRowAndField) {
   };
   const auto nan = with(4, 4, NAN);
   EXPECT_EQ(error_of([&] { read_imu_file(nan, {0.0}); }),
-            nan + ": row 5: field 5 (dvel_x): nan is not finite");
+            nan + ": row 5: field 5 (dvel_x): 'nan' is not finite");
   const auto inf = with(0, 6, -INFINITY);
   EXPECT_EQ(error_of([&] { read_imu_file(inf, {0.0}); }),
-            inf + ": row 1: field 7 (dvel_z): -inf is not finite");
+            inf + ": row 1: field 7 (dvel_z): '-inf' is not finite");
   const auto back = with(2, 0, 0.02);
   EXPECT_EQ(error_of([&] { read_imu_file(back, {0.0}); }),
             back + ": row 3: field 1 (time): 0.020000 does not increase (previous 0.020000)");
@@ -138,7 +138,7 @@ TEST_F(Npy, ValuesMeetTheTextChecksNamingRowAndField) {
   EXPECT_EQ(read_first_nav_record(lat).lat_deg, 0.0);  // the first row alone is read
   nav[11] = 0.0, nav[19] = NAN;
   const auto yaw = write("yaw.npy", npy_bytes(dict("(2, 10)"), nav));
-  EXPECT_EQ(error_of([&] { read_nav_file(yaw); }), yaw + ": row 2: field 10 (yaw): nan is not finite");
+  EXPECT_EQ(error_of([&] { read_nav_file(yaw); }), yaw + ": row 2: field 10 (yaw): 'nan' is not finite");
 }
 
 TEST_F(Npy, NothingIsLeftWhenAWriteFails) {

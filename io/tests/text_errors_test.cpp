@@ -66,7 +66,10 @@ TEST_F(TextErrors, NavigationFilesKeepTheirChecks) {
   const auto e = write("nav3.txt", "# only a header\n");
   EXPECT_EQ(error_of([&] { read_first_nav_record(e); }), e + ": no data rows");
   const auto b = write("nav4.txt", "1 2 3 4 5 6 7 8 9\n");
-  EXPECT_EQ(error_of([&] { read_first_nav_record(b); }), b + ":1: expected 10 columns, got 9");
+  EXPECT_EQ(
+      error_of([&] { read_first_nav_record(b); }),
+      b + ":1: expected 10 columns (strapbench: time, lat, lon, h, v_N, v_E, v_D, roll, pitch, yaw) or 11 "
+          "(KF-GINS: GPS week, seconds of week, then the same nine), got 9");
 }
 
 }  // namespace

@@ -32,7 +32,8 @@ std::string num(double x) {
 }  // namespace
 
 std::string meta_json(const MotionInfo& motion, const ParamValues& params, const GenerateOptions& opt,
-                      const ReferenceData& data, const std::string& extra_member, io::FileFormat format) {
+                      const ReferenceData& data, const std::string& extra_member, io::FileFormat format,
+                      const io::GpsTime& gps_start) {
   std::string j = "{\n";
   j += "  \"motion\": " + quoted(motion.name) + ",\n";
   j += "  \"physics\": " + quoted(motion.physics) + ",\n";
@@ -57,7 +58,10 @@ std::string meta_json(const MotionInfo& motion, const ParamValues& params, const
        ", \"gravity\": " + quoted(std::string(gravity.name)) +
        ", \"gravity_source\": " + quoted(std::string(gravity.source)) + "},\n";
   const std::string ext = io::extension(format);
-  j += "  \"files\": {\"imu\": \"imu" + ext + "\", \"truth\": \"truth" + ext + "\"},\n";
+  j += "  \"files\": {\"imu\": \"imu" + ext + "\", \"truth\": \"truth" + io::nav_extension(format) + "\"},\n";
+  if (format == io::FileFormat::kf_gins)  // the GPS time of t = 0 in truth.nav's week, seconds of week
+    j += "  \"gps_start\": {\"week\": " + std::to_string(gps_start.week) +
+         ", \"sow\": " + num(gps_start.sow) + "},\n";
   if (!extra_member.empty())
     j += "  " + extra_member + ",\n";
   j += "  \"tool\": " + quoted(std::string("strapbench ") + STRAPBENCH_VERSION) + "\n";
@@ -66,7 +70,7 @@ std::string meta_json(const MotionInfo& motion, const ParamValues& params, const
 
 void write_reference(const std::string& dir, const MotionInfo& motion, const ParamValues& params,
                      const GenerateOptions& opt, const ReferenceData& data, const ExtraOutput* extra,
-                     io::FileFormat format) {
+                     io::FileFormat format, const io::GpsTime& gps_start) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
@@ -74,11 +78,12 @@ void write_reference(const std::string& dir, const MotionInfo& motion, const Par
   const std::filesystem::path d(dir);
   const std::string ext = io::extension(format);
   io::write_imu_file((d / ("imu" + ext)).string(), data.imu);
-  io::write_nav_file((d / ("truth" + ext)).string(), data.truth);
+  io::write_nav_file((d / ("truth" + std::string(io::nav_extension(format)))).string(), data.truth, format,
+                     io::GpsClock(gps_start));
   if (extra)
     io::write_imu_file((d / (extra->file + ext)).string(), extra->imu);
   io::write_file_atomic((d / "meta.json").string(),
-                        meta_json(motion, params, opt, data, extra ? extra->json : "", format));
+                        meta_json(motion, params, opt, data, extra ? extra->json : "", format, gps_start));
 }
 
 }  // namespace strapbench::reference

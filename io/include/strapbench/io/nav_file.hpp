@@ -2,13 +2,17 @@
 //   time [s]  lat lon [deg]  h [m]  v_N v_E v_D [m/s]  roll pitch yaw [deg]
 // written as the shortest text that reads back bit for bit. The same layout describes an initial state
 // (`--init`) and reference truth. As .npy (by the file's extension, io/README.md): a rows × 10 float64
-// matrix.
+// matrix. Or KF-GINS' 11 columns (FileFormat::kf_gins): GPS week, seconds of week [s], then the same nine;
+// the time maps to t through the command's GpsClock (gps_time.hpp). In memory a record is always the
+// 10 columns.
 #pragma once
 
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "strapbench/io/file_format.hpp"
+#include "strapbench/io/gps_time.hpp"
 #include "strapbench/nav/state.hpp"
 
 namespace strapbench::io {
@@ -30,9 +34,22 @@ NavState<double> to_state(const NavRecord& r);
 NavRecord parse_nav_record(std::string_view text, const std::string& what);
 
 /// Every epoch of a navigation file (text, or .npy by its extension): finite numbers, |lat| <= 90.
+/// The format: `format`, or (nullopt) detected: .npy by the extension, text by its first data line's
+/// columns, 10 (strapbench) or 11 (kf_gins); any other count is an InputError naming the line and both.
+/// kf_gins records: a whole week >= 0 that never decreases, seconds of week in [0, 604800), times
+/// through `clock` (whose unset start the first record sets).
+std::vector<NavRecord> read_nav_file(const std::string& path, GpsClock& clock,
+                                     std::optional<FileFormat> format = std::nullopt);
+/// The same with a clock of its own (the file's first week as the start, if it is kf_gins).
 std::vector<NavRecord> read_nav_file(const std::string& path);
 /// Only the first epoch (an initial state): the rest of the file is not read.
+NavRecord read_first_nav_record(const std::string& path, GpsClock& clock,
+                                std::optional<FileFormat> format = std::nullopt);
 NavRecord read_first_nav_record(const std::string& path);
+
+/// The format a reader with `format` would take `path` for (detected when nullopt), without reading
+/// past the first data line.
+FileFormat nav_format_of(const std::string& path, std::optional<FileFormat> format = std::nullopt);
 
 /// Bounds of a plausible initial state. Heights: from below the deepest ocean floor to 100 km, where the
 /// normal-gravity height series (NIMA TR8350.2 eq. 4-3, second order in h) is meant for near-Earth use;
@@ -43,8 +60,14 @@ struct StateBounds {
 };
 /// Throws InputError naming `what`, the field, the value and the bound.
 void check_plausible(const NavRecord& r, const std::string& what, const StateBounds& b = {});
-std::string format_nav(const std::vector<NavRecord>& records);
+/// A header comment, then one line per record: 10 columns (text), or 11 (kf_gins: each time through
+/// `clock`, the week rolled over as the seconds pass 604800). `format` npy: std::logic_error (binary).
+std::string format_nav(const std::vector<NavRecord>& records, FileFormat format = FileFormat::text,
+                       const GpsClock& clock = {});
 /// Writes the records to `path`, as text or as .npy by its extension, atomically (nothing half-written).
 void write_nav_file(const std::string& path, const std::vector<NavRecord>& records);
+/// The same in `format` (npy only to a `.npy` name, the others only to another: check_format_path).
+void write_nav_file(const std::string& path, const std::vector<NavRecord>& records, FileFormat format,
+                    const GpsClock& clock);
 
 }  // namespace strapbench::io

@@ -21,6 +21,31 @@ namespace strapbench::io {
 /// initial state's time); with opt.plausible also |Δθ| ≥ π and the rate and acceleration bounds.
 std::string imu_sample_problem(const ImuRecord& r, double t_prev, bool first, const ImuReadOptions& opt);
 
+/// A record's refusal: the index (from 0) of the record it names, and the reason.
+struct ImuProblem {
+  std::size_t index;
+  std::string reason;
+};
+
+/// The per-sample checks of an IMU stream, one record at a time in file order: the one source of them for
+/// the text reader (as it parses), the .npy reader and check_imu_records. imu_sample_problem for each
+/// record after the one before (the first after opt.t0). With opt.first_is_history the first record must
+/// lie at t0, and its own bounds are checked over the first interval once the second record is known (the
+/// problem then names record 0).
+class ImuSampleChecks {
+ public:
+  explicit ImuSampleChecks(const ImuReadOptions& opt) : opt_(opt), t_prev_(opt.t0) {}
+  /// Record `r`, the next of the stream (finite fields): the first problem found, or none.
+  std::optional<ImuProblem> operator()(const ImuRecord& r);
+
+ private:
+  const ImuReadOptions& opt_;
+  double t_prev_;
+  std::size_t count_ = 0;
+  bool history_pending_ = false;
+  ImuRecord history_{};
+};
+
 /// The first gap of `records` (an interval longer than max_gap times the median): the index of the sample
 /// that closes it and the reason.
 struct ImuGap {
@@ -29,14 +54,15 @@ struct ImuGap {
 };
 std::optional<ImuGap> imu_gap_problem(std::span<const ImuRecord> records, double max_gap);
 
-/// Why a navigation record is refused as data: latitude outside [−90, 90] deg.
-std::string nav_record_problem(const NavRecord& r);
+/// Why a navigation record is refused as data: latitude outside [−90, 90] deg. `lat_field`: the latitude's
+/// column in the file (2, or 3 in the 11-column layout).
+std::string nav_record_problem(const NavRecord& r, int lat_field = 2);
 
 /// `place(i)` names record i in a message, e.g. "imu[3]".
 using Place = std::function<std::string(std::size_t)>;
 
 /// Everything read_imu_file checks, on samples in memory: finite fields (what the text parser ensures),
-/// then imu_sample_problem per sample and the gaps. Throws InputError "place(i): reason".
+/// then ImuSampleChecks per sample and the gaps. Throws InputError "place(i): reason".
 void check_imu_records(std::span<const ImuRecord> records, const ImuReadOptions& opt, const Place& place);
 
 /// Finite fields and nav_record_problem for each record. Throws InputError "place(i): reason".

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "strapbench/io/file_format.hpp"
+#include "strapbench/io/gps_time.hpp"
 #include "strapbench/io/imu_file.hpp"
 #include "strapbench/reference/catalogue.hpp"
 #include "strapbench/reference/generator.hpp"
@@ -15,7 +16,7 @@ namespace strapbench::reference {
 /// model, tool version.
 std::string meta_json(const MotionInfo& motion, const ParamValues& params, const GenerateOptions& opt,
                       const ReferenceData& data, const std::string& extra_member = "",
-                      io::FileFormat format = io::FileFormat::text);
+                      io::FileFormat format = io::FileFormat::text, const io::GpsTime& gps_start = {});
 
 /// Files written beside the exact ones (e.g. the increments through an IMU error model) and what
 /// meta.json says of them: `json` is one JSON member, `"name": value`, inserted before "tool".
@@ -25,10 +26,12 @@ struct ExtraOutput {
   std::string json;
 };
 
-/// Creates `dir` if needed and writes the three files (and `extra`, if given), as text or .npy; meta.json
-/// last, so that its presence means the run is complete.
+/// Creates `dir` if needed and writes the three files (and `extra`, if given), as text or .npy, or with
+/// kf_gins the truth as truth.nav in KF-GINS' 11 columns (its times from `gps_start`, the GPS time of
+/// t = 0; the IMU files stay text); meta.json last, so that its presence means the run is complete.
 void write_reference(const std::string& dir, const MotionInfo& motion, const ParamValues& params,
                      const GenerateOptions& opt, const ReferenceData& data,
-                     const ExtraOutput* extra = nullptr, io::FileFormat format = io::FileFormat::text);
+                     const ExtraOutput* extra = nullptr, io::FileFormat format = io::FileFormat::text,
+                     const io::GpsTime& gps_start = {});
 
 }  // namespace strapbench::reference
