@@ -78,6 +78,26 @@ std::string apply_gravity_option(Args& args) {
   return name;
 }
 
+io::GpsClock gps_clock_option(Args& args) {
+  const auto text = args.get("gps-start");
+  return text ? io::GpsClock(io::parse_gps_time(*text, "--gps-start")) : io::GpsClock();
+}
+
+io::FileFormat nav_output_format(Args& args, const std::optional<std::string>& path, const std::string& what,
+                                 bool npy_ok) {
+  const auto text = args.get("format");
+  const io::FileFormat f = text   ? io::parse_file_format(*text, "--format")
+                           : path ? io::format_of(*path)
+                                  : io::FileFormat::text;
+  if (f == io::FileFormat::npy && !npy_ok)
+    throw io::InputError("--format npy: " + what + " is text (text or kf-gins)");
+  if (path)
+    io::check_format_path(f, *path, what);
+  else if (f == io::FileFormat::npy)
+    throw io::InputError("--format npy: binary, not for standard output (give --out FILE.npy)");
+  return f;
+}
+
 void Args::finish() const {
   for (const auto& [name, used] : used_)
     if (!used)

@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "strapbench/io/file_format.hpp"
+#include "strapbench/io/gps_time.hpp"
+
 namespace strapbench::cli {
 
 /// The usage lines of --gravity, for every command that computes.
@@ -16,6 +19,16 @@ namespace strapbench::cli {
   "KF-GINS),\n"                                                                                       \
   "                    somigliana-free-air (Somigliana x (1 - 2h/a), as pyins)\n"
 
+/// The usage lines of --gps-start, for every command that reads or writes navigation files.
+#define STRAPBENCH_GPS_START_HELP                                                                         \
+  "  --gps-start W,S   the GPS week and seconds of week of t = 0, for kf-gins navigation files (11 "      \
+  "columns:\n"                                                                                            \
+  "                    week, seconds of week, lat, lon, h, vN, vE, vD, roll, pitch, yaw; t = (week - W) " \
+  "x\n"                                                                                                   \
+  "                    604800 + sow - S). Default: the first kf-gins file read sets W to its first "      \
+  "week and\n"                                                                                            \
+  "                    S = 0, so that t is the seconds of that week; 0,0 when none is read\n"
+
 /// "a,b,,c" → {"a", "b", "c"}: the comma lists of --kernels and the like (empty items dropped).
 std::vector<std::string> split_list(const std::string& s);
 
@@ -23,6 +36,15 @@ class Args;
 /// Reads --gravity and sets the process's normal-gravity model (earth/gravity_model.hpp; wgs84 when absent);
 /// an unknown name is an InputError listing the known ones. Returns the model's name.
 std::string apply_gravity_option(Args& args);
+
+/// The command's GPS clock (io/gps_time.hpp): --gps-start W,S, or unset (the first kf-gins file sets it).
+io::GpsClock gps_clock_option(Args& args);
+
+/// The output format of a navigation file: --format (text, npy, kf-gins), or by `path`'s extension (npy or
+/// text; standard output when `path` is empty: text); a format against its path is an InputError naming
+/// `what` (io::check_format_path). `npy_ok`: whether the command writes .npy at all.
+io::FileFormat nav_output_format(Args& args, const std::optional<std::string>& path, const std::string& what,
+                                 bool npy_ok = true);
 
 class Args {
  public:

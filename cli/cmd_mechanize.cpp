@@ -26,11 +26,16 @@ constexpr const char* kHelp =
   --imu FILE        IMU increments: time [s], dtheta_xyz [rad], dvel_xyz [m/s] per line (body FRD); a
                     FILE.npy is NumPy's binary format, rows x 7 float64 (io/README.md)
   --init STATE      initial state "t,lat,lon,h,vN,vE,vD,roll,pitch,yaw" [s, deg, deg, m, m/s, deg]
-  --init-file FILE  initial state from the first line of a navigation file (e.g. a reference truth file,
-                    text or .npy)
+  --init-file FILE  initial state from the first line of a navigation file (e.g. a reference truth file):
+                    text, .npy or kf-gins, told apart by the extension and the column count (10 or 11)
+  --init-format F   read --init-file as F: auto (default), text, npy or kf-gins (a file that is not F is
+                    an error naming its line)
   --kernel NAME     catalogue kernel (default: seed; `strapbench kernels` lists them)
   --out FILE        output navigation file (default: standard output), written only when complete; a
                     FILE.npy is written as NumPy's rows x 10 float64
+  --format F        the output's format: text (10 columns, the default), npy (FILE.npy only; the default
+                    for it) or kf-gins (11 columns: GPS week, seconds of week, then the same nine, as
+                    KF-GINS writes its navigation results; the times through --gps-start)
   --max-gap X       reject intervals longer than X times the median interval (default 5)
   --max-rate-dps W  reject samples whose |dtheta|/dt exceeds W deg/s (default 10000: above the catalogue's
                     fastest reference, 3000 deg/s; a spinning projectile's gyro may need more). |dtheta| >= pi
@@ -43,14 +48,15 @@ constexpr const char* kHelp =
                     update: its dtheta, dvel seed the one-plus-previous coning and sculling terms, as
                     KF-GINS-style files are written)
   --max-memory GB   refuse an input whose estimated memory exceeds this (default: MemAvailable)
-)" STRAPBENCH_GRAVITY_HELP R"(
+)" STRAPBENCH_GPS_START_HELP STRAPBENCH_GRAVITY_HELP R"(
 A warning (once, with the count and the first time) when updates rotate by more than the kernel's max|phi|
 (`strapbench kernels`): its algorithms no longer hold to their declared orders there.
 
 Exit codes: 0 done; 1 the navigation went non-finite (the first epoch named, nothing written); 2 bad input.
 
-Output: one line per navigation epoch, the initial one first: time [s], lat, lon [deg], h [m],
-v_N, v_E, v_D [m/s], roll, pitch, yaw [deg], each the shortest text that reads back bit for bit.
+Output: one line per navigation epoch, the initial one first: time [s] (kf-gins: GPS week, seconds of
+week [s]), lat, lon [deg], h [m], v_N, v_E, v_D [m/s], roll, pitch, yaw [deg], each the shortest text that
+reads back bit for bit.
 )";
 
 /// One warning for the updates whose rotation |ϕ| ≈ |ΣΔθ| over their samples exceeds the kernel's bound.
@@ -98,6 +104,9 @@ int cmd_mechanize(int argc, char** argv, int first) {
   io::StateBounds bounds;
   bounds.max_h = io::parse_finite(args.get_or("max-height", "100000"), "--max-height");
   const std::string first_sample = args.get_or("first-sample", "interval");
+  const auto init_format = io::parse_read_format(args.get_or("init-format", "auto"), "--init-format");
+  const io::FileFormat out_format = nav_output_format(args, out, "--out");
+  io::GpsClock clock = gps_clock_option(args);
   apply_gravity_option(args);
   const MemoryLimit limit = MemoryLimit::from(args.get("max-memory"));
   args.finish();
@@ -111,9 +120,13 @@ int cmd_mechanize(int argc, char** argv, int first) {
   io::check_max_gap(max_gap, "--max-gap");
   const KernelInfo& info = io::require_kernel(kernel, "--kernel");
 
-  const io::NavRecord init =
-      init_text ? io::parse_nav_record(*init_text, "--init") : io::read_first_nav_record(*init_file);
+  if (init_text && init_format)
+    throw io::InputError("--init-format: only with --init-file");
+  const io::NavRecord init = init_text ? io::parse_nav_record(*init_text, "--init")
+                                       : io::read_first_nav_record(*init_file, clock, init_format);
   io::check_plausible(init, init_text ? "--init" : *init_file + ":1", bounds);
+  if (out_format == io::FileFormat::kf_gins)  // later epochs only go forward from it
+    clock.to_gps(init.t, "--format kf-gins: the initial state");
   io::ImuReadOptions read;
   read.t0 = init.t;
   read.max_gap = max_gap;
@@ -169,9 +182,9 @@ int cmd_mechanize(int argc, char** argv, int first) {
     return 1;
   }
   if (out)
-    io::write_nav_file(*out, epochs);
+    io::write_nav_file(*out, epochs, out_format, clock);
   else
-    std::fputs(io::format_nav(epochs).c_str(), stdout);
+    std::fputs(io::format_nav(epochs, out_format, clock).c_str(), stdout);
   return 0;
 }
 

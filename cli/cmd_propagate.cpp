@@ -33,9 +33,14 @@ constexpr const char* kHelp =
 
   --init STATE       initial state "t,lat,lon,h,vN,vE,vD,roll,pitch,yaw" [s, deg, deg, m, m/s, deg], N copies
   --n N              number of vehicles with --init (default 1)
-  --init-file FILE   one vehicle per line of a navigation file (the same 10 columns)
+  --init-file FILE   one vehicle per line of a navigation file: text (the same 10 columns), .npy or
+                     kf-gins (11 columns), told apart by the extension and the column count
+  --init-format F    read --init-file as F: auto (default), text, npy or kf-gins
   --imu FILE         one IMU increment file shared by every vehicle
   --imu-each PATTERN one IMU file per vehicle: PATTERN with {} replaced by the vehicle index 0..N-1
+  --first-sample C   what each IMU file's first record is: `interval` (default: the increments over
+                     (t0, t_1]) or `history` (it lies at the vehicle's initial time and is the previous
+                     sample of the first update, as KF-GINS-style files are written; as in mechanize)
   --kernel NAME      catalogue kernel (default: seed; `strapbench kernels` lists them)
   --threads T        OpenMP threads; 0 (the default): OMP_NUM_THREADS, or every core
   --order ORDER      vehicle (default): each pack of 8 runs a block of epochs with its state in registers;
@@ -47,6 +52,8 @@ constexpr const char* kHelp =
   --out-file FILE    one file instead: per output epoch one line per vehicle (vehicle order), written as
                      each output epoch is reached, renamed into place when the run ends (one process only)
   --every K          with --out or --out-file: output every K-th epoch (default 1)
+  --format F         the navigation output's format (standard output, --out, --out-file): text (10
+                     columns, the default) or kf-gins (11: GPS week, seconds of week, then the same nine)
   --max-gap X        reject IMU intervals longer than X times the median interval (default 5)
   --max-rate-dps W   reject IMU samples whose |dtheta|/dt exceeds W deg/s (default 10000); |dtheta| >= pi
                      in one sample is always rejected (aliasing)
@@ -55,7 +62,7 @@ constexpr const char* kHelp =
   --vehicle-block V  vehicles per block of the decomposition over MPI ranks (default 1024; no effect on
                      the result)
   --max-memory GB    refuse a run whose estimated memory exceeds this (default: the machine's MemAvailable)
-)" STRAPBENCH_GRAVITY_HELP R"(
+)" STRAPBENCH_GPS_START_HELP STRAPBENCH_GRAVITY_HELP R"(
 Output without --out or --out-file: the final state of every vehicle, one line each in vehicle order
 (navigation file columns). Vehicles whose state became NaN or infinite are listed on standard error with
 the first one's epoch (the end of the block where it was found) and field (exit code 1); the others are
@@ -115,8 +122,9 @@ std::string nonfinite_field(const io::NavRecord& r) {
 class TrackWriter {
  public:
   static constexpr std::size_t kBufferRecords = std::size_t(1) << 20;  // 80 MB of records
-  TrackWriter(std::string dir, std::size_t first, std::size_t n)
-      : dir_(std::move(dir)), first_(first), buf_(n) {}
+  TrackWriter(std::string dir, std::size_t first, std::size_t n, io::FileFormat format,
+              const io::GpsClock& clock)
+      : dir_(std::move(dir)), first_(first), buf_(n), format_(format), clock_(clock) {}
   void add(std::size_t i, const io::NavRecord& r) {
     buf_[i].push_back(r);
     if (++held_ >= kBufferRecords)
@@ -128,7 +136,7 @@ class TrackWriter {
         continue;
       const std::string tmp = path(i) + ".tmp";
       std::FILE* f = std::fopen(tmp.c_str(), started_ ? "ab" : "wb");
-      const std::string text = io::format_nav(buf_[i]);
+      const std::string text = io::format_nav(buf_[i], format_, clock_);
       if (!f || std::fwrite(text.data(), 1, text.size(), f) != text.size() || std::fclose(f) != 0)
         throw io::InputError(io::where(path(i), 0, "cannot write"));
       buf_[i].clear();
@@ -152,6 +160,8 @@ class TrackWriter {
   std::string dir_;
   std::size_t first_;
   std::vector<std::vector<io::NavRecord>> buf_;
+  io::FileFormat format_;
+  io::GpsClock clock_;
   std::size_t held_ = 0;
   bool started_ = false;
 };
@@ -170,10 +180,11 @@ std::string expand(const std::string& pattern, std::size_t i) {
 template <class K>
 int propagate(std::size_t n_total, std::size_t first, const std::vector<io::NavRecord>& inits,
               const std::vector<std::vector<io::ImuRecord>>& imu,
-              const std::vector<std::vector<Increment<double>>>& incs, bool shared, batch::Order order,
-              int threads, std::size_t block, const std::optional<std::string>& out,
+              const std::vector<std::vector<Increment<double>>>& incs,
+              const std::vector<Increment<double>>& previous, bool shared, batch::Order order, int threads,
+              std::size_t block, const std::optional<std::string>& out,
               const std::optional<std::string>& out_file, std::size_t every, bool timing,
-              const std::string& kernel) {
+              const std::string& kernel, io::FileFormat format, const io::GpsClock& clock) {
   constexpr std::size_t S = K::kSamples;
   const std::size_t n = inits.size();
   std::size_t local_samples = std::numeric_limits<std::uint64_t>::max();
@@ -190,14 +201,20 @@ int propagate(std::size_t n_total, std::size_t first, const std::vector<io::NavR
 
   std::vector<NavState<double>> states;
   states.reserve(n);
-  for (const auto& r : inits)
-    states.push_back(io::to_state(r));
+  for (std::size_t i = 0; i < n; ++i) {
+    NavState<double> s = io::to_state(inits[i]);
+    if (!previous.empty()) {  // --first-sample history: each stream's first record, the previous sample
+      const Increment<double>& p = previous[shared ? 0 : i];
+      s.dtheta_prev = p.dtheta, s.dvel_prev = p.dvel, s.dt_prev = p.dt;
+    }
+    states.push_back(s);
+  }
   batch::VehicleBatch<K> b(states, {.threads = threads});
 
   const bool tracks = out || out_file;
   std::optional<TrackWriter> writer;
   if (out) {
-    writer.emplace(*out, first, n);
+    writer.emplace(*out, first, n, format, clock);
     for (std::size_t i = 0; i < n; ++i)
       writer->add(i, inits[i]);
   }
@@ -207,7 +224,7 @@ int propagate(std::size_t n_total, std::size_t first, const std::vector<io::NavR
     std::vector<io::NavRecord> recs(n);
     for (std::size_t i = 0; i < n; ++i)
       recs[i] = time_of(i);
-    std::string text = io::format_nav(recs);
+    std::string text = io::format_nav(recs, format, clock);
     if (std::ftell(stream) > 0 && !text.empty() && text[0] == '#')
       text.erase(0, text.find('\n') + 1);  // the column header once, at the top
     if (std::fwrite(text.data(), 1, text.size(), stream) != text.size())
@@ -306,7 +323,7 @@ int propagate(std::size_t n_total, std::size_t first, const std::vector<io::NavR
     if (!finals.empty())
       std::memcpy(finals.data(), all.data(), finals.size() * sizeof(io::NavRecord));
     if (parallel::root())
-      std::fputs(io::format_nav(finals).c_str(), stdout);
+      std::fputs(io::format_nav(finals, format, clock).c_str(), stdout);
   }
   std::vector<std::uint8_t> flags(n);
   for (std::size_t i = 0; i < n; ++i)
@@ -362,6 +379,9 @@ int cmd_propagate(int argc, char** argv, int first) {
   std::vector<io::NavRecord> inits;  // this rank's
   std::vector<std::vector<io::ImuRecord>> imu;
   std::vector<std::vector<Increment<double>>> incs;
+  std::vector<Increment<double>> previous;  // --first-sample history: per stream
+  io::FileFormat format = io::FileFormat::text;
+  io::GpsClock clock;
   // Every option and input on every rank (each reads the shared IMU file, or its own vehicles' files)
   // before any work; then the ranks agree.
   agree([&] {
@@ -382,6 +402,10 @@ int cmd_propagate(int argc, char** argv, int first) {
     const double max_rate_dps = io::parse_finite(args.get_or("max-rate-dps", "10000"), "--max-rate-dps");
     const double max_accel = io::parse_finite(args.get_or("max-accel", "2000"), "--max-accel");
     timing = args.flag("timing");
+    const std::string first_sample = args.get_or("first-sample", "interval");
+    const auto init_format = io::parse_read_format(args.get_or("init-format", "auto"), "--init-format");
+    format = nav_output_format(args, std::nullopt, "propagate's output", false);
+    clock = gps_clock_option(args);
     apply_gravity_option(args);
     const MemoryLimit limit = MemoryLimit::from(args.get("max-memory"));
     args.finish();
@@ -389,6 +413,13 @@ int cmd_propagate(int argc, char** argv, int first) {
       throw io::InputError("--max-rate-dps, --max-accel: must be positive");
     if (out && out_file)
       throw io::InputError("give at most one of --out, --out-file");
+    if (out_file)
+      io::check_format_path(format, *out_file, "--out-file");
+    if (first_sample != "interval" && first_sample != "history")
+      throw io::InputError("--first-sample: must be interval or history, not '" + first_sample + "'");
+    const bool history = first_sample == "history";
+    if (init_text && init_format)
+      throw io::InputError("--init-format: only with --init-file");
     if (out_file && parallel::size() > 1)
       throw io::InputError("--out-file: one process only (under mpirun use --out DIR)");
     io::ImuReadOptions read;
@@ -396,6 +427,7 @@ int cmd_propagate(int argc, char** argv, int first) {
     read.plausible = true;
     read.max_rate_rad_s = max_rate_dps * M_PI / 180.0;
     read.max_accel_mps2 = max_accel;
+    read.first_is_history = history;
 
     if (init_text.has_value() == init_file.has_value())
       throw io::InputError("give exactly one of --init, --init-file");
@@ -440,7 +472,7 @@ int cmd_propagate(int argc, char** argv, int first) {
       inits.assign(mine.size(), init);
       t0 = init.t;
     } else {
-      std::vector<io::NavRecord> all = io::read_nav_file(*init_file);
+      std::vector<io::NavRecord> all = io::read_nav_file(*init_file, clock, init_format);
       if (all.empty())
         throw io::InputError(io::where(*init_file, 0, "no initial state in the file"));
       for (std::size_t i = 0; i < all.size(); ++i)
@@ -464,24 +496,35 @@ int cmd_propagate(int argc, char** argv, int first) {
     }
     // One shared stream (its first interval starts at the first vehicle's time), read by every rank, or
     // one stream per vehicle, read by the rank that owns it.
-    if (imu_shared) {
-      read.t0 = t0;
-      imu.push_back(io::read_imu_file(*imu_shared, read));
-      incs.push_back(io::to_increments(imu[0], t0));
-    } else {
-      for (std::size_t i = 0; i < inits.size(); ++i) {
-        const std::string path = expand(*imu_each, mine.first + i);
-        read.t0 = inits[i].t;
-        imu.push_back(io::read_imu_file(path, read));
-        incs.push_back(io::to_increments(imu.back(), inits[i].t));
+    // With --first-sample history each stream's first record (at its t0) becomes its vehicles' previous
+    // sample, and the stream and its time tags start after it (io::split_history, as in mechanize).
+    auto add_stream = [&](const std::string& path, double t_init) {
+      read.t0 = t_init;
+      imu.push_back(io::read_imu_file(path, read));
+      if (!history) {
+        incs.push_back(io::to_increments(imu.back(), t_init));
+        return;
       }
+      io::ImuWithHistory split = io::split_history(imu.back(), t_init, path);
+      imu.back().erase(imu.back().begin());
+      incs.push_back(std::move(split.samples));
+      previous.push_back(split.previous);
+    };
+    if (imu_shared) {
+      add_stream(*imu_shared, t0);
+    } else {
+      for (std::size_t i = 0; i < inits.size(); ++i)
+        add_stream(expand(*imu_each, mine.first + i), inits[i].t);
     }
+    if (format == io::FileFormat::kf_gins)  // every output time is at or after its vehicle's initial one
+      for (const io::NavRecord& r : inits)
+        clock.to_gps(r.t, "--format kf-gins: an initial state");
     order = order_text == "epoch" ? batch::Order::epoch_major : batch::Order::vehicle_major;
   });
   int rc = 0;
   with_kernel(kernel, [&]<class K>() {
-    rc = propagate<K>(n_total, mine.first, inits, imu, incs, shared, order, threads, block, out, out_file,
-                      every, timing, kernel);
+    rc = propagate<K>(n_total, mine.first, inits, imu, incs, previous, shared, order, threads, block, out,
+                      out_file, every, timing, kernel, format, clock);
   });
   return rc;
 }

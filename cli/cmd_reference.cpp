@@ -23,7 +23,8 @@ namespace strapbench::cli {
 namespace {
 constexpr const char* kHelp = R"(usage: strapbench reference list
        strapbench reference MOTION --out DIR [--rate HZ] [--duration S] [--param NAME=VALUE,...]
-                                 [--imu-errors GRADE|FILE --seed S [--vehicle I]] [--format text|npy]
+                                 [--imu-errors GRADE|FILE --seed S [--vehicle I]]
+                                 [--format text|npy|kf-gins [--gps-start W,S]]
 
 Writes the exact, error-free output of an ideal IMU on an analytic motion:
   DIR/imu.txt    increments per sample (the file `strapbench mechanize --imu` reads), full precision
@@ -45,7 +46,10 @@ Writes the exact, error-free output of an ideal IMU on an analytic motion:
   --max-memory GB      refuse a run whose estimated memory exceeds this (default: MemAvailable)
   --format F           text (default: imu.txt, truth.txt, imu_corrupted.txt) or npy (imu.npy, truth.npy,
                        imu_corrupted.npy: NumPy's binary format, rows x 7 and rows x 10 float64, which
-                       numpy.load reads and mechanize, propagate take as they are; io/README.md)
+                       numpy.load reads and mechanize, propagate take as they are; io/README.md) or
+                       kf-gins (imu.txt, imu_corrupted.txt as text, and truth.nav in KF-GINS' 11 columns:
+                       GPS week, seconds of week, then the nine; the week and seconds of t = 0 from
+                       --gps-start W,S, default 0,0, and in meta.json as "gps_start")
 )" STRAPBENCH_GRAVITY_HELP R"(  (the model goes into meta.json: earth_model.gravity)
 
 Exit codes: 0 written; 1 the motion's values went non-finite (its parameters overflow the arithmetic: the
@@ -132,7 +136,11 @@ int cmd_reference(int argc, char** argv, int first) {
   apply_gravity_option(args);
   const MemoryLimit limit = MemoryLimit::from(args.get("max-memory"));
   const io::FileFormat format = io::parse_file_format(args.get_or("format", "text"), "--format");
+  const auto gps_text = args.get("gps-start");
   args.finish();
+  if (gps_text && format != io::FileFormat::kf_gins)
+    throw io::InputError("--gps-start: only with --format kf-gins");
+  const io::GpsTime gps_start = gps_text ? io::parse_gps_time(*gps_text, "--gps-start") : io::GpsTime{};
   if (!imu_errors && (seed_text || vehicle_text))
     throw io::InputError(std::string(seed_text ? "--seed" : "--vehicle") + ": only with --imu-errors");
   if (imu_errors && !seed_text)
@@ -187,9 +195,9 @@ int cmd_reference(int argc, char** argv, int first) {
                  ", \"model\": \"NOTES.md section 3, sensors/imu_error.hpp; Philox4x32-7 keyed (seed, "
                  "sample, stream, vehicle)\"" +
                  ", \"grade\": " + sensors::imu_grade_json(*grade, "  ") + "}";
-    reference::write_reference(out, motion, resolved, opt, data, &extra, format);
+    reference::write_reference(out, motion, resolved, opt, data, &extra, format, gps_start);
   } else {
-    reference::write_reference(out, motion, resolved, opt, data, nullptr, format);
+    reference::write_reference(out, motion, resolved, opt, data, nullptr, format, gps_start);
   }
   std::fprintf(
       stderr, "strapbench reference: %s, %zu samples at %g Hz (Gauss-Legendre %d x %d per sample) -> %s\n",

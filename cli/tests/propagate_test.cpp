@@ -172,6 +172,65 @@ TEST_F(Propagate, AVehicleGoingNonFiniteIsReportedAndDisturbsNoOther) {
   }
 }
 
+// --first-sample history: each IMU file's first record lies at its vehicle's initial time and is the
+// previous sample of the first update (the seed's one-plus-previous coning and sculling terms). propagate
+// gives every vehicle the final state `mechanize --first-sample history` gives it, bit for bit, per-vehicle
+// files and a shared one alike; the default convention refuses such files, and the same samples without
+// the history record (cut by hand) end elsewhere.
+TEST_F(Propagate, FirstSampleHistoryGivesMechanizesFinalStatesAndDiffersFromTheDefault) {
+  constexpr int kFleet = 4;
+  std::vector<io::NavRecord> init;
+  for (int i = 0; i < kFleet; ++i) {
+    init.push_back(initial(i));
+    const std::string id = std::to_string(i);
+    const std::string cut = slurp(moving_imu(i, "cut_" + id + ".txt"));
+    char line[256];
+    std::snprintf(line, sizeof line, "0 %.17g %.17g %.17g %.17g %.17g %.17g\n", 1e-3 * (i + 1), -2e-4,
+                  5e-4 * i, 0.01 * i, 0.02, -0.098);
+    write("hist_" + id + ".txt", line + cut);
+    write("init_" + id + ".nav", io::format_nav({initial(i)}));
+  }
+  write("init.nav", io::format_nav(init));
+  auto mechanize_final = [&](const std::string& init_file, const std::string& imu) {
+    const Result m =
+        run("mechanize --first-sample history --init-file " + path(init_file) + " --imu " + path(imu));
+    EXPECT_EQ(m.code, 0) << m.err;
+    return io::read_nav_file(write("m.nav", m.out)).back();
+  };
+  const std::string each = "propagate --init-file " + path("init.nav") + " --imu-each ";
+  const Result h = run(each + path("hist_{}.txt") + " --first-sample history");
+  ASSERT_EQ(h.code, 0) << h.err;
+  const auto finals = read_out(h);
+  ASSERT_EQ(finals.size(), std::size_t(kFleet));
+  const Result cut = run(each + path("cut_{}.txt"));
+  ASSERT_EQ(cut.code, 0) << cut.err;
+  const auto plain = read_out(cut);
+  for (int i = 0; i < kFleet; ++i) {
+    const std::string id = std::to_string(i);
+    expect_same_state(finals[i], mechanize_final("init_" + id + ".nav", "hist_" + id + ".txt"), i);
+    EXPECT_EQ(finals[i].t, plain[i].t) << "vehicle " << i;  // the same epochs
+    EXPECT_NE(finals[i].yaw_deg, plain[i].yaw_deg) << "vehicle " << i;
+    EXPECT_NE(finals[i].v_N, plain[i].v_N) << "vehicle " << i;
+  }
+  const Result refused = run(each + path("hist_{}.txt"));
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("hist_0.txt:1: field 1 (time)"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("needs --first-sample history"), std::string::npos) << refused.err;
+
+  // One shared stream: its history record seeds every copy.
+  const Result shared = run("propagate --init-file " + path("init_2.nav") + " --imu " + path("hist_2.txt") +
+                            " --first-sample history");
+  ASSERT_EQ(shared.code, 0) << shared.err;
+  expect_same_state(read_out(shared).at(0), mechanize_final("init_2.nav", "hist_2.txt"), 2);
+  const Result late = run("propagate --init-file " + path("init_2.nav") + " --imu " + path("cut_2.txt") +
+                          " --first-sample history");
+  EXPECT_EQ(late.code, 2);
+  EXPECT_NE(late.err.find("cut_2.txt:1: field 1 (time): 0.01 is not the initial state's time 0"),
+            std::string::npos)
+      << late.err;
+  EXPECT_EQ(run(each + path("hist_{}.txt") + " --first-sample previous").code, 2);
+}
+
 struct BadCase {
   const char* name;
   const char* args;  // after "propagate"; {D} is the test's directory
