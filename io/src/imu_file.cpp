@@ -80,13 +80,18 @@ void check_gaps(const SourcePlace& place, const std::vector<ImuRecord>& out, con
     throw InputError(place.at(line(gap->index), gap->reason));
 }
 
-std::vector<ImuRecord> read_imu_npy(const std::string& path, const ImuReadOptions& opt) {
-  std::vector<ImuRecord> out;
-  read_npy(path, kImuColumns, [&](std::size_t rows) {
+/// Room for a .npy file's rows, for read_npy and parse_npy.
+auto npy_storage(std::vector<ImuRecord>& out) {
+  return [&out](std::size_t rows) {
     reserve_large(out, rows);
     out.resize(rows);
     return reinterpret_cast<double*>(out.data());
-  });
+  };
+}
+
+/// The checks of a .npy file's records, each as a text line's, at "path: row R".
+void check_npy_records(const std::vector<ImuRecord>& out, const std::string& path,
+                       const ImuReadOptions& opt) {
   if (out.empty())
     detail::throw_no_rows(path);
   const SourcePlace place{path, true};
@@ -104,6 +109,12 @@ std::vector<ImuRecord> read_imu_npy(const std::string& path, const ImuReadOption
     checks(long(i + 1), out[i], i == 0);
   }
   check_gaps(place, out, opt, [](std::size_t i) { return long(i + 1); });
+}
+
+std::vector<ImuRecord> read_imu_npy(const std::string& path, const ImuReadOptions& opt) {
+  std::vector<ImuRecord> out;
+  read_npy(path, kImuColumns, npy_storage(out));
+  check_npy_records(out, path, opt);
   return out;
 }
 
@@ -126,6 +137,14 @@ std::vector<ImuRecord> parse_imu_text(std::string_view text, const std::string& 
     lines.push_back(line);
   });
   check_gaps(place, out, opt, [&](std::size_t i) { return lines[i]; });
+  return out;
+}
+
+std::vector<ImuRecord> parse_imu_npy(std::string_view bytes, const std::string& name,
+                                     const ImuReadOptions& opt) {
+  std::vector<ImuRecord> out;
+  parse_npy(bytes, name, kImuColumns, npy_storage(out));
+  check_npy_records(out, name, opt);
   return out;
 }
 

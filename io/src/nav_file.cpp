@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <utility>
 
 #include "strapbench/convert/attitude.hpp"
 #include "strapbench/io/atomic_file.hpp"
@@ -33,17 +34,16 @@ NavRecord from_fields(const double* f) {
   return r;
 }
 
+auto npy_storage(std::vector<NavRecord>& out) {
+  return [&out](std::size_t rows) {
+    reserve_large(out, rows);
+    out.resize(rows);
+    return reinterpret_cast<double*>(out.data());
+  };
+}
+
 /// A .npy file's records, each checked as a text line is: finite fields, |lat| <= 90.
-std::vector<NavRecord> read_nav_npy(const std::string& path, std::size_t max_rows) {
-  std::vector<NavRecord> out;
-  read_npy(
-      path, kNavColumns,
-      [&](std::size_t rows) {
-        reserve_large(out, rows);
-        out.resize(rows);
-        return reinterpret_cast<double*>(out.data());
-      },
-      max_rows);
+void check_npy_records(const std::vector<NavRecord>& out, const std::string& path) {
   if (out.empty())
     throw InputError(where(path, 0, "no data rows"));
   for (std::size_t i = 0; i < out.size(); ++i) {
@@ -59,12 +59,28 @@ std::vector<NavRecord> read_nav_npy(const std::string& path, std::size_t max_row
     if (const std::string why = nav_record_problem(out[i]); !why.empty())
       throw InputError(row + why);
   }
+}
+
+std::vector<NavRecord> read_nav_npy(const std::string& path, std::size_t max_rows) {
+  std::vector<NavRecord> out;
+  read_npy(path, kNavColumns, npy_storage(out), max_rows);
+  check_npy_records(out, path);
   return out;
 }
 
 bool has_data(std::string_view line) {
   line = line.substr(0, std::min(line.find('#'), line.size()));
   return line.find_first_not_of(" \t,\r") != std::string_view::npos;
+}
+
+/// The end (past its '\n') of the first data line of `text`, looking at the lines from `scanned` on (the
+/// earlier ones are known to hold none); 0 if no complete line holds data, `scanned` then set past the last
+/// complete line.
+std::size_t first_data_line_end(std::string_view text, std::size_t& scanned) {
+  for (std::size_t eol; (eol = text.find('\n', scanned)) != std::string_view::npos; scanned = eol + 1)
+    if (has_data(text.substr(scanned, eol - scanned)))
+      return eol + 1;
+  return 0;
 }
 
 /// The text up to the end of its first data line, read 64 KiB at a time (not the whole file).
@@ -77,30 +93,42 @@ std::string first_data_line(const std::string& path) {
   char buf[1 << 16];
   for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f.get())) > 0;) {
     text.append(buf, n);
-    for (std::size_t eol; (eol = text.find('\n', scanned)) != std::string::npos; scanned = eol + 1)
-      if (has_data(std::string_view(text).substr(scanned, eol - scanned))) {
-        text.resize(eol + 1);
-        return text;
-      }
+    if (const std::size_t end = first_data_line_end(text, scanned)) {
+      text.resize(end);
+      return text;
+    }
   }
   if (std::ferror(f.get()))
     throw InputError(where(path, 0, std::string("read error: ") + std::strerror(errno)));
   return text;
 }
 
-std::vector<NavRecord> parse_nav_text(std::string_view text, const std::string& path) {
+}  // namespace
+
+std::vector<NavRecord> parse_nav_text(std::string_view text, const std::string& name) {
   std::vector<NavRecord> out;
   reserve_large(out, text.size() / 180 + 16);
-  detail::for_each_row(text, path, kNavNames, [&](long line, const double* f) {
+  detail::for_each_row(text, name, kNavNames, [&](long line, const double* f) {
     const NavRecord r = from_fields(f);
     if (const std::string why = nav_record_problem(r); !why.empty())
-      throw InputError(where(path, line, why));
+      throw InputError(where(name, line, why));
     out.push_back(r);
   });
   return out;
 }
 
-}  // namespace
+std::vector<NavRecord> parse_nav_npy(std::string_view bytes, const std::string& name, std::size_t max_rows) {
+  std::vector<NavRecord> out;
+  parse_npy(bytes, name, kNavColumns, npy_storage(out), max_rows);
+  check_npy_records(out, name);
+  return out;
+}
+
+NavRecord parse_first_nav_record(std::string_view text, const std::string& name) {
+  std::size_t scanned = 0;
+  const std::size_t end = first_data_line_end(text, scanned);
+  return parse_nav_text(end ? text.substr(0, end) : text, name).front();
+}
 
 NavRecord to_record(double t, const NavState<double>& s) {
   const Euler<double> e = euler_from_quat(s.q_bn);
@@ -142,6 +170,14 @@ void check_plausible(const NavRecord& r, const std::string& what, const StateBou
                   b.max_h);
     throw InputError(what + buf);
   }
+  const std::pair<const char*, double> angles[] = {
+      {"roll", r.roll_deg}, {"pitch", r.pitch_deg}, {"yaw", r.yaw_deg}};
+  for (const auto& [name, deg] : angles)
+    if (!(std::abs(deg) <= b.max_angle_deg)) {
+      std::snprintf(buf, sizeof buf, ": %s = %.6g deg outside [-%.6g, %.6g] deg", name, deg, b.max_angle_deg,
+                    b.max_angle_deg);
+      throw InputError(what + buf);
+    }
   const double speed = std::sqrt(r.v_N * r.v_N + r.v_E * r.v_E + r.v_D * r.v_D);
   if (!(speed <= b.max_speed)) {
     std::snprintf(buf, sizeof buf, ": speed |v| = %.6g m/s above %.6g m/s", speed, b.max_speed);

@@ -21,6 +21,8 @@ namespace {
 
 constexpr char kMagic[] = "\x93NUMPY";
 constexpr std::size_t kMagicLen = 6;
+/// The bytes the header is looked for in: 64 hold any shape this writer gives, numpy's may need more.
+constexpr std::size_t kHeadBytes = 4096;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw InputError(where(path, 0, what));
@@ -168,25 +170,16 @@ NpyShape parse_npy_header(std::string_view b, const std::string& path, std::size
   return {d.shape[0], d.shape[1]};
 }
 
-std::size_t read_npy(const std::string& path, std::size_t cols,
-                     const std::function<double*(std::size_t)>& storage, std::size_t max_rows) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f)
-    fail(path, std::string("cannot open: ") + std::strerror(errno));
-  // The header: 64 bytes hold any shape this writer gives; numpy's may need more (read below).
-  std::string head(4096, '\0');
-  head.resize(std::fread(head.data(), 1, head.size(), f.get()));
-  std::size_t offset = 0;
-  const NpyShape shape = parse_npy_header(head, path, cols, offset);
-  struct stat st {};
-  if (fstat(fileno(f.get()), &st) != 0 || !S_ISREG(st.st_mode))
-    fail(path, "not a regular file");
-  const std::size_t have = std::size_t(st.st_size) - offset;
+namespace {
+
+/// The rows to read of a file whose data after the header hold `have` bytes: the size its shape announces,
+/// exactly, unless only the first `max_rows` (> 0) are wanted.
+std::size_t rows_to_read(const NpyShape& shape, std::size_t have, std::size_t cols, std::size_t max_rows,
+                         const std::string& path) {
   if (shape.rows > (std::size_t(-1) / 8) / cols)
     fail(path, "shape too large");
   const std::size_t want = shape.rows * cols * sizeof(double);
   const std::size_t rows = max_rows > 0 && max_rows < shape.rows ? max_rows : shape.rows;
-  const std::size_t read_bytes = rows * cols * sizeof(double);
   if (have < want)
     fail(path, "truncated: the shape (" + std::to_string(shape.rows) + ", " + std::to_string(cols) +
                    ") needs " + std::to_string(want) + " bytes of data, the file has " +
@@ -194,12 +187,42 @@ std::size_t read_npy(const std::string& path, std::size_t cols,
   if (have > want && rows == shape.rows)
     fail(path, std::to_string(have - want) + " bytes after the data its shape (" +
                    std::to_string(shape.rows) + ", " + std::to_string(cols) + ") announces");
+  return rows;
+}
+
+}  // namespace
+
+std::size_t read_npy(const std::string& path, std::size_t cols,
+                     const std::function<double*(std::size_t)>& storage, std::size_t max_rows) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f)
+    fail(path, std::string("cannot open: ") + std::strerror(errno));
+  std::string head(kHeadBytes, '\0');
+  head.resize(std::fread(head.data(), 1, head.size(), f.get()));
+  std::size_t offset = 0;
+  const NpyShape shape = parse_npy_header(head, path, cols, offset);
+  struct stat st {};
+  if (fstat(fileno(f.get()), &st) != 0 || !S_ISREG(st.st_mode))
+    fail(path, "not a regular file");
+  const std::size_t rows = rows_to_read(shape, std::size_t(st.st_size) - offset, cols, max_rows, path);
+  const std::size_t read_bytes = rows * cols * sizeof(double);
   double* out = storage(rows);
   if (read_bytes == 0)
     return 0;
   if (std::fseek(f.get(), long(offset), SEEK_SET) != 0 ||
       std::fread(out, 1, read_bytes, f.get()) != read_bytes)
     fail(path, std::string("read error: ") + std::strerror(errno));
+  return rows;
+}
+
+std::size_t parse_npy(std::string_view bytes, const std::string& path, std::size_t cols,
+                      const std::function<double*(std::size_t)>& storage, std::size_t max_rows) {
+  std::size_t offset = 0;
+  const NpyShape shape = parse_npy_header(bytes.substr(0, kHeadBytes), path, cols, offset);
+  const std::size_t rows = rows_to_read(shape, bytes.size() - offset, cols, max_rows, path);
+  double* out = storage(rows);
+  if (rows > 0)
+    std::memcpy(out, bytes.data() + offset, rows * cols * sizeof(double));
   return rows;
 }
 

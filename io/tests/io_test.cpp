@@ -1,7 +1,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -90,6 +92,59 @@ TEST_F(IoTest, NavRecordParsingAndRoundTrip) {
   const auto recs = read_nav_file(p);
   ASSERT_EQ(recs.size(), 2u);
   EXPECT_EQ(recs[0].v_D, 3.0);
+}
+
+// Found by fuzz/ (fuzz_init, fuzz_nav_npy): an attitude angle of 5e307 deg passed check_plausible, and
+// sin_cos (exact to 2 ulp up to 1e6 rad, meaningless from about 1e16 rad) made the initial attitude NaN.
+TEST_F(IoTest, PlausibleStateBoundsTheAttitudeAngles) {
+  NavRecord r = parse_nav_record("0,30.5,114.2,20,1,2,0,0.1,5e307,0", "--init");
+  EXPECT_EQ(error_of([&] { check_plausible(r, "--init"); }),
+            "--init: pitch = 5e+307 deg outside [-360, 360] deg");
+  r.pitch_deg = -360.0, r.roll_deg = 360.0, r.yaw_deg = 359.5;  // one turn either way is an attitude
+  EXPECT_NO_THROW(check_plausible(r, "--init"));
+  r.yaw_deg = -360.5;
+  EXPECT_EQ(error_of([&] { check_plausible(r, "x.txt:1"); }),
+            "x.txt:1: yaw = -360.5 deg outside [-360, 360] deg");
+  r.yaw_deg = 0, r.roll_deg = 1e17;
+  EXPECT_EQ(error_of([&] { check_plausible(r, "--init"); }),
+            "--init: roll = 1e+17 deg outside [-360, 360] deg");
+}
+
+// The in-memory readers (the fuzz targets' entry points) are the file readers' own code: the same records
+// and the same messages, with the name given standing for the path.
+TEST_F(IoTest, InMemoryReadersAgreeWithTheFileReaders) {
+  const std::string nav = "# t lat lon h vN vE vD r p y\n0 1 2 3 4 5 6 7 8 9\n\n0.5 1 2 3 4 5 6 7 8 9\n";
+  const auto p = write("nav.txt", nav);
+  const auto from_file = read_nav_file(p);
+  const auto in_memory = parse_nav_text(nav, p);
+  ASSERT_EQ(in_memory.size(), 2u);
+  EXPECT_EQ(in_memory[1].t, from_file[1].t);
+  EXPECT_EQ(parse_first_nav_record(nav, p).t, read_first_nav_record(p).t);
+  const std::string bad = "0 1 2 3 4 5 6 7 8 9\n0.5 1 2 3 x 5 6 7 8 9\n";
+  const auto q = write("bad.txt", bad);
+  EXPECT_EQ(error_of([&] { parse_nav_text(bad, q); }), error_of([&] { read_nav_file(q); }));
+  EXPECT_EQ(parse_first_nav_record(bad, q).h, 3.0);  // the first record only: line 2 is not read
+
+  const std::vector<NavRecord> recs = {{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, {1, -91, 2, 3, 4, 5, 6, 7, 8, 9}};
+  const auto n = path("nav.npy");
+  write_nav_file(n, recs);
+  std::ifstream in(n, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(error_of([&] { parse_nav_npy(bytes, n); }), error_of([&] { read_nav_file(n); }));
+  EXPECT_EQ(parse_nav_npy(bytes, n, 1).front().lat_deg, read_first_nav_record(n).lat_deg);
+  EXPECT_EQ(error_of([&] { parse_nav_npy(bytes.substr(0, bytes.size() - 1), n, 1); }),
+            n + ": truncated: the shape (2, 10) needs 160 bytes of data, the file has 159");
+
+  const std::vector<ImuRecord> imu = {{0.01, {1e-4, 0, 0}, {0, 0, -0.1}}, {0.02, {0, 2e-4, 0}, {0, 0, -0.1}}};
+  const auto m = path("imu.npy");
+  write_imu_file(m, imu);
+  std::ifstream in_imu(m, std::ios::binary);
+  const std::string imu_bytes((std::istreambuf_iterator<char>(in_imu)), std::istreambuf_iterator<char>());
+  const ImuReadOptions opt{.t0 = 0.0};
+  EXPECT_EQ(parse_imu_npy(imu_bytes, m, opt)[1].dtheta.y, 2e-4);
+  const ImuReadOptions later{.t0 = 0.015};
+  EXPECT_EQ(error_of([&] { parse_imu_npy(imu_bytes, m, later); }),
+            error_of([&] { read_imu_file(m, later); }));
 }
 
 TEST_F(IoTest, AtomicWriteLeavesNothingOnFailure) {

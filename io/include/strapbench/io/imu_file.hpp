@@ -53,6 +53,9 @@ ImuWithHistory split_history(const std::vector<ImuRecord>& records, double t0, c
 /// The same reading and checks of text in memory; `name` stands for the file in messages.
 std::vector<ImuRecord> parse_imu_text(std::string_view text, const std::string& name,
                                       const ImuReadOptions& opt);
+/// The same of a .npy file's bytes in memory.
+std::vector<ImuRecord> parse_imu_npy(std::string_view bytes, const std::string& name,
+                                     const ImuReadOptions& opt);
 
 /// Increments with their own Δt from the time tags (the first from t0).
 std::vector<Increment<double>> to_increments(const std::vector<ImuRecord>& records, double t0);

@@ -33,13 +33,22 @@ NavRecord parse_nav_record(std::string_view text, const std::string& what);
 std::vector<NavRecord> read_nav_file(const std::string& path);
 /// Only the first epoch (an initial state): the rest of the file is not read.
 NavRecord read_first_nav_record(const std::string& path);
+/// The same readers of a whole file in memory (text, or a .npy file's bytes; `max_rows` > 0 reads only the
+/// first rows); `name` stands for the file in messages.
+std::vector<NavRecord> parse_nav_text(std::string_view text, const std::string& name);
+std::vector<NavRecord> parse_nav_npy(std::string_view bytes, const std::string& name,
+                                     std::size_t max_rows = 0);
+/// The first epoch of text in memory, as read_first_nav_record reads a file (only its first data line).
+NavRecord parse_first_nav_record(std::string_view text, const std::string& name);
 
 /// Bounds of a plausible initial state. Heights: from below the deepest ocean floor to 100 km, where the
 /// normal-gravity height series (NIMA TR8350.2 eq. 4-3, second order in h) is meant for near-Earth use;
-/// speed: below 12 km/s (beyond Earth's escape speed nothing navigates with these kernels' Earth model).
+/// speed: below 12 km/s (beyond Earth's escape speed nothing navigates with these kernels' Earth model);
+/// roll, pitch, yaw: within one turn either way (beyond, sin_cos loses the angle: NaN from about 1e16 rad).
 struct StateBounds {
   double min_h = -12000.0, max_h = 100000.0;  ///< [m]
   double max_speed = 12000.0;                 ///< [m/s]
+  double max_angle_deg = 360.0;               ///< |roll|, |pitch|, |yaw| [deg]
 };
 /// Throws InputError naming `what`, the field, the value and the bound.
 void check_plausible(const NavRecord& r, const std::string& what, const StateBounds& b = {});

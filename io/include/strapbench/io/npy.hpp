@@ -31,6 +31,9 @@ NpyShape parse_npy_header(std::string_view bytes, const std::string& path, std::
 /// `max_rows` > 0 reads only the first rows (the data may then be longer). Returns the rows read.
 std::size_t read_npy(const std::string& path, std::size_t cols,
                      const std::function<double*(std::size_t)>& storage, std::size_t max_rows = 0);
+/// The same of a whole file's bytes in memory; `path` names it in messages.
+std::size_t parse_npy(std::string_view bytes, const std::string& path, std::size_t cols,
+                      const std::function<double*(std::size_t)>& storage, std::size_t max_rows = 0);
 
 /// Writes rows × cols doubles (row-major) as .npy.
 void write_npy(AtomicFile& out, const double* data, std::size_t rows, std::size_t cols);
