@@ -5,6 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 mapfile -t files < <(git ls-files '*.cpp' '*.hpp')
 clang-format --dry-run --Werror "${files[@]}"
-mapfile -t sources < <(git ls-files '*.cpp')
+# fuzz/ is built only by the fuzz preset (Clang): clang-tidy -p build/fuzz fuzz/*.cpp checks it.
+mapfile -t sources < <(git ls-files '*.cpp' ':!fuzz/')
 clang-tidy -p build/release --quiet "${sources[@]}" 2>/dev/null | grep -E "(warning|error):" && exit 1
 echo "lint: clean"

@@ -4,7 +4,8 @@
 # build at x86-64-v3 (AVX2, 4 lanes) with every test. Every build must reproduce ci/golden/hashes.txt (the
 # floating-point rule, kernels/README.md). The accuracy gate runs on the Release build and the work gate
 # (Valgrind instruction counts, which need a build without AVX-512) on the x86-64-v3 one, against
-# ci/baselines/ (ci/README.md). Exits non-zero on the first failure.
+# ci/baselines/ (ci/README.md). The file readers are fuzzed for 60 s each (scripts/fuzz.sh, fuzz/README.md).
+# Exits non-zero on the first failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -28,6 +29,9 @@ for preset in golden-v2 golden-clang; do
   cmake --build --preset "$preset" -j "$jobs"
   "build/$preset/ci/strapbench_golden" --check ci/golden/hashes.txt
 done
+
+echo "== Fuzzing (60 s per target)"
+./scripts/fuzz.sh 60
 
 echo "== Release build and tests (-march=x86-64-v3)"
 cmake --preset release-v3 >/dev/null
