@@ -23,17 +23,27 @@ constexpr std::array<std::string_view, kImuColumns> kImuNames = {"time",   "dthe
 constexpr const char* kImuHeader =
     "# time[s] dtheta_x dtheta_y dtheta_z [rad] dvel_x dvel_y dvel_z [m/s], body FRD\n";
 
-/// A .npy file's records, each checked as a text line is (record_checks.hpp), at "file: row R" (from 1).
-std::vector<ImuRecord> read_imu_npy(const std::string& path, const ImuReadOptions& opt) {
-  std::vector<ImuRecord> out;
-  read_npy(path, kImuColumns, [&](std::size_t rows) {
+/// Room for a .npy file's rows, for read_npy and parse_npy.
+auto npy_storage(std::vector<ImuRecord>& out) {
+  return [&out](std::size_t rows) {
     reserve_large(out, rows);
     out.resize(rows);
     return reinterpret_cast<double*>(out.data());
-  });
+  };
+}
+
+/// A .npy file's records, each checked as a text line is (record_checks.hpp), at "file: row R" (from 1).
+void check_npy_records(const std::vector<ImuRecord>& out, const std::string& path,
+                       const ImuReadOptions& opt) {
   if (out.empty())
     detail::throw_no_rows(path);
   check_imu_records(out, opt, [&](std::size_t i) { return path + ": row " + std::to_string(i + 1); });
+}
+
+std::vector<ImuRecord> read_imu_npy(const std::string& path, const ImuReadOptions& opt) {
+  std::vector<ImuRecord> out;
+  read_npy(path, kImuColumns, npy_storage(out));
+  check_npy_records(out, path, opt);
   return out;
 }
 
@@ -57,6 +67,14 @@ std::vector<ImuRecord> parse_imu_text(std::string_view text, const std::string& 
   });
   if (const auto gap = imu_gap_problem(out, opt.max_gap))
     throw InputError(where(name, lines[gap->index], gap->reason));
+  return out;
+}
+
+std::vector<ImuRecord> parse_imu_npy(std::string_view bytes, const std::string& name,
+                                     const ImuReadOptions& opt) {
+  std::vector<ImuRecord> out;
+  parse_npy(bytes, name, kImuColumns, npy_storage(out));
+  check_npy_records(out, name, opt);
   return out;
 }
 
