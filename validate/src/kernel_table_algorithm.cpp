@@ -18,6 +18,8 @@ template <int N, bool R>
 struct RotationExact<sculling::SecondOrder<N, R>> : std::true_type {};  // the closed form on the totals
 template <int N, int M>
 struct RotationExact<sculling::PolynomialTaylor<N, M>> : std::true_type {};
+template <int M, int K, int I>
+struct RotationExact<sculling::ChebyshevPicard<M, K, I>> : std::true_type {};  // ∫Rf as well
 
 }  // namespace
 
