@@ -1,7 +1,8 @@
 // The functional-iteration kernel (iNavFIter class): Y. Wu, "iNavFIter: Next-generation inertial navigation
 // computation based on functional iteration", IEEE Trans. Signal Processing 67(15), 2019, and its
-// velocity/position follow-up (Q. Wu, Y. Wu et al., iNavFIter-M), written from the method's equations in
-// nodal (collocation) form. One update spans M samples, T = Σ dt, τ = (t − t_{k−1})/T ∈ [0, 1]:
+// velocity/position iteration (Y. Wu, US patent 11,959,748, "functional iterative integration-based
+// method ... for inertial navigation solution", filed 2018), written from the method's equations in nodal
+// (collocation) form. One update spans M samples, T = Σ dt, τ = (t − t_{k−1})/T ∈ [0, 1]:
 //   1. fit: ω(τ)T and f(τ)T are Chebyshev series of degree M − 1 that reproduce the M gyro and accelerometer
 //      increments exactly, held by their values at K Chebyshev–Lobatto nodes (iteration/chebyshev.hpp);
 //   2. attitude: Picard iteration of q(τ) = q_{b(τ)}^{b(0)} = 1 + ∫_0^τ ½ q ⊗ ω, each pass integrating the
