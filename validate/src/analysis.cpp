@@ -145,7 +145,8 @@ Analysis analyse(const MatrixResults& m) {
         row.flagged = off;
         if (!row.fit.ok) {
           row.note = "floor reached: " + std::to_string(row.fit.points) + " rate(s) above the rounding floor";
-        } else if (off && mc.coning && alpha4_regime(info, cp.alpha) && info.name != "taylor4") {
+        } else if (off && mc.coning && alpha4_regime(info, cp.alpha) && info.name != "taylor4" &&
+                   !info.name.starts_with("fiter")) {  // series / Picard: every order in alpha
           row.note =
               fmt("alpha^4 term dominates at alpha = %.3g rad (third-order terms of phi that no "
                   "cross-product form models; kernels/README.md, Orders)",
