@@ -26,7 +26,7 @@ for n,e in (("exp1",e1),("exp2",e2),("exp3",e3)):
     print(n, p, c, brentq(lambda x: abs(e(x)/(c*x**p)-1)-0.1, 1e-3, 3))
 import math
 print("taylor20", brentq(lambda x: x**21/math.factorial(21) - 2**-53, 0.5, 3))
-# Picard iteration of the attitude with n passes from q = 1 (fiter8: 14, fiter16: 18): remainder
+# Picard iteration of the attitude with n passes from q = 1 (fiter8: 14, fiter10: 16, fiter16: 18): remainder
 # (x/2)^n/n! at 2^-53.
-for n in (14, 18):
+for n in (14, 16, 18):
     print("picard%d" % n, brentq(lambda x: (x/2)**n/math.factorial(n) - 2**-53, 0.1, 4))

@@ -81,7 +81,9 @@ TEST(Catalogue, ValidityBoundsAreWhereTheLeadingErrorTermStopsDominating) {
   // Picard iteration with n passes: the remainder bound (|ϕ|/2)^n/n! reaches 2^-53 at the bound.
   EXPECT_NEAR(std::pow(validity::kPicard14 / 2, 14) / std::tgamma(15.0) / std::ldexp(1.0, -53), 1.0, 0.05);
   EXPECT_NEAR(std::pow(validity::kPicard18 / 2, 18) / std::tgamma(19.0) / std::ldexp(1.0, -53), 1.0, 0.05);
+  EXPECT_NEAR(std::pow(validity::kPicard16 / 2, 16) / std::tgamma(17.0) / std::ldexp(1.0, -53), 1.0, 0.05);
   EXPECT_EQ(FIter8::kAttitudeIter, 14);
+  EXPECT_EQ(FIter10::kAttitudeIter, 16);
   EXPECT_EQ(FIter16::kAttitudeIter, 18);
   // Bortz's next term (1/12)ϕ×(ϕ×ω) against ½ϕ×ω, and ⅙Δθ×(Δθ×Δv) against ½Δθ×Δv, perpendicular vectors.
   EXPECT_NEAR((validity::kCrossProductConing / 12) / 0.5, 0.1, 1e-12);
@@ -91,7 +93,7 @@ TEST(Catalogue, ValidityBoundsAreWhereTheLeadingErrorTermStopsDominating) {
     EXPECT_GT(i.max_phi, 0.0) << i.name;
     EXPECT_LT(i.max_phi, std::numbers::pi) << i.name;  // below the aliasing bound every reader enforces
     // every entry but the series and Picard ones has cross-product coning
-    if (i.name != "taylor4" && i.name != "fiter8" && i.name != "fiter16")
+    if (i.name != "taylor4" && !i.name.starts_with("fiter"))
       EXPECT_LE(i.max_phi, validity::kCrossProductConing) << i.name;
   });
 }

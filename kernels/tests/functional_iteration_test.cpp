@@ -147,6 +147,7 @@ TEST(FunctionalIteration, DeclaredConingAndScullingOrdersOnARateSweep) {
       "fiter8 (M=8)", [](int n) { return coning_drift<FIter8>(0.1, n); },
       [](int n) { return sculling_error<FIter8>(n); }, FIter8::kConingOrder, 4, 6);
   EXPECT_EQ(FIter8::kInfo.coning_order, 10);
+  EXPECT_EQ(FIter10::kInfo.coning_order, 12);
   EXPECT_EQ(FIter16::kInfo.coning_order, 18);
 }
 
@@ -216,6 +217,10 @@ TEST(FunctionalIteration, TheFixedIterationCountsHaveConverged) {
                                                               3.0);
   expect_converged<FIter8, FunctionalIteration<8, 13, 15, 4>>("fiter8, coning 1 deg 2 Hz", coning_increment,
                                                               rest, 3.0);
+  expect_converged<FIter10, FunctionalIteration<10, 15, 17, 4>>("fiter10, 360 deg/s roll", roll_increment,
+                                                                fly, 3.0);
+  expect_converged<FIter10, FunctionalIteration<10, 15, 17, 4>>("fiter10, coning 1 deg 2 Hz",
+                                                                coning_increment, rest, 3.0);
   expect_converged<FIter16, FunctionalIteration<16, 21, 19, 4>>("fiter16, 360 deg/s roll", roll_increment,
                                                                 fly, 3.0);
   expect_converged<FIter16, FunctionalIteration<16, 21, 19, 4>>("fiter16, coning 1 deg 2 Hz",
@@ -276,6 +281,7 @@ void scalar_equals_batch() {
 
 TEST(FunctionalIteration, ScalarEqualsBatchLaneByLaneBitForBit) {
   scalar_equals_batch<FIter8>();
+  scalar_equals_batch<FIter10>();
   scalar_equals_batch<FIter16>();
   scalar_equals_batch<FIter4>();
 }
@@ -320,6 +326,7 @@ void lane_isolation() {
 TEST(FunctionalIteration, AnOddLaneDisturbsNoNeighbour) {
   static_assert(L >= 3, "needs a clean lane between the odd ones");
   lane_isolation<FIter8>();
+  lane_isolation<FIter10>();
   lane_isolation<FIter16>();
 }
 
@@ -347,6 +354,7 @@ TEST(FunctionalIteration, CensusIsDataIndependentWithNoLibmTrigonometry) {
     EXPECT_EQ(c.sincos, 1 + 2 * (nav_passes - 1)) << K::kInfo.name;
   };
   check.template operator()<FIter8>(FIter8::kNavIter);
+  check.template operator()<FIter10>(FIter10::kNavIter);
   check.template operator()<FIter16>(FIter16::kNavIter);
 }
 

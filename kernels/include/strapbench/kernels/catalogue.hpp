@@ -29,7 +29,7 @@ using Catalogue =
                Quat2, Quat3, Quat4, Quat5, Quat2Series2, Quat4Series4, Quat2Qne,  // N-sample quaternion
                Quat2Rot2, Quat3Rot2, Quat4Rot2, Quat5Rot2,  // N-sample, second-order rotation terms
                Dcm4Exact, Dcm4Exp3, Dcm4Exp3Ortho16, Dcm4Exp2, Dcm4Exp1,  // 4-sample DCM
-               Taylor4, FIter8, FIter16>;                                 // high order
+               Taylor4, FIter8, FIter10, FIter16>;                        // high order
 
 namespace detail {
 template <class F, class... K>

@@ -170,6 +170,19 @@ struct FIter8 : FunctionalIteration<8, 13, 14, 3> {
       validity::kPicard14};
 };
 
+/// Window M = 10 samples (fit degree 9), K = 15 nodes, 16 attitude and 3 navigation passes: the window that
+/// meets both of issue 16's targets at 100 Hz (kernels/README.md).
+struct FIter10 : FunctionalIteration<10, 15, 16, 3> {
+  static constexpr KernelInfo kInfo{
+      "fiter10",
+      "functional iteration: Chebyshev fit over 10 samples, Picard attitude, velocity and position",
+      "Wu, IEEE Trans. SP 67(15), 2019 (iNavFIter); Bai & Junkins 2012 (nodal Chebyshev-Picard)",
+      kConingOrder,
+      kScullingOrder,
+      kSamples,
+      validity::kPicard16};
+};
+
 /// Window M = 16 samples (fit degree 15), K = 21 nodes, 18 attitude and 3 navigation passes.
 struct FIter16 : FunctionalIteration<16, 21, 18, 3> {
   static constexpr KernelInfo kInfo{

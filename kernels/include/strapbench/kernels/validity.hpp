@@ -23,9 +23,10 @@ inline constexpr double kDcmExp2 = 2.37;
 inline constexpr double kDcmExp3 = 2.84;
 /// Degree-20 Taylor series (taylor4): the first dropped term x²¹/21! reaches 2⁻⁵³ at x = 1.51 rad.
 inline constexpr double kTaylor20 = 1.51;
-/// Picard iteration of the attitude with n passes from q = 1 (fiter8: 14, fiter16: 18): the remainder of
-/// the n-th pass is bounded by (|ϕ|/2)^n/n!, which reaches 2⁻⁵³ at these |ϕ|.
+/// Picard iteration of the attitude with n passes from q = 1 (fiter8: 14, fiter10: 16, fiter16: 18): the
+/// remainder of the n-th pass is bounded by (|ϕ|/2)^n/n!, which reaches 2⁻⁵³ at these |ϕ|.
 inline constexpr double kPicard14 = 0.876;
+inline constexpr double kPicard16 = 1.37;
 inline constexpr double kPicard18 = 1.96;
 
 constexpr double least(double a, double b) {
