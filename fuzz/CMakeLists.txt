@@ -22,7 +22,7 @@ foreach(format text npy)
   strapbench_add_fuzzer(NAME fuzz_imu_${format} SOURCE imu_fuzz.cpp FORMAT ${format} LIBS strapbench::io)
 endforeach()
 # One word here and one row of nav_fuzz.cpp's kFormats per navigation format.
-foreach(format text npy)
+foreach(format text npy kf-gins)
   strapbench_add_fuzzer(NAME fuzz_nav_${format} SOURCE nav_fuzz.cpp FORMAT ${format} LIBS strapbench::io)
 endforeach()
 strapbench_add_fuzzer(NAME fuzz_init SOURCE init_fuzz.cpp LIBS strapbench::io)

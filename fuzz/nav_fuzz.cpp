@@ -26,6 +26,23 @@ struct NavFormat {
 Records read_text(std::string_view b, bool first_only) {
   return first_only ? Records{io::parse_first_nav_record(b, "nav.txt")} : io::parse_nav_text(b, "nav.txt");
 }
+std::string write_text(const Records& r) {
+  return io::format_nav(r);
+}
+// KF-GINS' 11 columns through a fresh clock each way (its start: the first record's week at 0 s when
+// reading, week 0 when writing), so the round trip checks t -> (week, seconds of week) -> t, exact for the
+// t >= 0 a read gives (gps_time.hpp). The first record is the whole-file parser's (read_first_nav_record
+// runs the same parser over the first data line only).
+Records read_kf_gins(std::string_view b, bool first_only) {
+  io::GpsClock clock;
+  Records all = io::parse_nav_text(b, "nav.nav", clock, io::FileFormat::kf_gins);
+  if (first_only)
+    all.resize(1);
+  return all;
+}
+std::string write_kf_gins(const Records& r) {
+  return io::format_nav(r, io::FileFormat::kf_gins, io::GpsClock{});
+}
 Records read_npy(std::string_view b, bool first_only) {
   return io::parse_nav_npy(b, "nav.npy", first_only ? 1 : 0);
 }
@@ -36,8 +53,9 @@ std::string write_npy(const Records& r) {
 
 // One row per navigation format.
 constexpr NavFormat kFormats[] = {
-    {"text", &read_text, &io::format_nav},
+    {"text", &read_text, &write_text},
     {"npy", &read_npy, &write_npy},
+    {"kf-gins", &read_kf_gins, &write_kf_gins},
 };
 
 constexpr const NavFormat& format_named(std::string_view name) {

@@ -2,14 +2,14 @@
 # Builds the libFuzzer targets of the file readers (the `fuzz` preset: Clang, -fsanitize=fuzzer,address,
 # undefined) and runs each for SECONDS (default 60), one after the other; fails on any crash, hang (5 s),
 # leak, undefined behaviour or memory beyond 2 GB. Prints each target's executions per second and coverage.
-# usage: scripts/fuzz.sh [SECONDS] [TARGET ...]     (targets: imu_text imu_npy nav_text nav_npy init param)
+# usage: scripts/fuzz.sh [SECONDS] [TARGET ...]     (targets: imu_text imu_npy nav_text nav_npy nav_kf-gins init param)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(imu_text imu_npy nav_text nav_npy init param)
+  targets=(imu_text imu_npy nav_text nav_npy nav_kf-gins init param)
 fi
 
 cmake --preset fuzz >/dev/null

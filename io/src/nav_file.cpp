@@ -217,6 +217,11 @@ std::vector<NavRecord> parse_nav_npy(std::string_view bytes, const std::string& 
   return out;
 }
 
+std::vector<NavRecord> parse_nav_text(std::string_view text, const std::string& name, GpsClock& clock,
+                                      std::optional<FileFormat> format) {
+  return parse_text(text, name, clock, format);
+}
+
 NavRecord parse_first_nav_record(std::string_view text, const std::string& name) {
   std::size_t scanned = 0;
   const std::size_t end = first_data_line_end(text, scanned);

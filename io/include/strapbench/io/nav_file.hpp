@@ -53,6 +53,9 @@ std::vector<NavRecord> parse_nav_npy(std::string_view bytes, const std::string& 
                                      std::size_t max_rows = 0);
 /// The first epoch of text in memory, as read_first_nav_record reads a file (only its first data line).
 NavRecord parse_first_nav_record(std::string_view text, const std::string& name);
+/// Text in memory in either layout, as read_nav_file reads a text file (`format` nullopt: detected).
+std::vector<NavRecord> parse_nav_text(std::string_view text, const std::string& name, GpsClock& clock,
+                                      std::optional<FileFormat> format);
 
 /// The format a reader with `format` would take `path` for (detected when nullopt), without reading
 /// past the first data line.
