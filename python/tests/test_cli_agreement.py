@@ -17,7 +17,7 @@ def test_kernels_lists_the_catalogue_in_order():
     assert len(names) >= 30
     seed = got[0]
     assert (seed["name"], seed["samples"], seed["coning_order"], seed["sculling_order"]) == ("seed", 1, 4, 4)
-    assert {k["samples"] for k in got} == {1, 2, 3, 4, 5}
+    assert {k["samples"] for k in got} == {1, 2, 3, 4, 5, 8, 10, 16}  # fiter8, fiter10, fiter16: 8, 10, 16
 
 
 def test_reference_equals_the_cli_files(flight):
