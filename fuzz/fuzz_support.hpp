@@ -11,7 +11,10 @@
 #include <exception>
 #include <string_view>
 
+#include <cmath>
+
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/nav_file.hpp"
 
 namespace strapbench::fuzz {
 
@@ -45,6 +48,16 @@ bool accepts(Read&& read) {
 template <class Record>
 bool same_bits(const Record* a, const Record* b, std::size_t n) {
   return n == 0 || std::memcmp(a, b, n * sizeof(Record)) == 0;
+}
+
+/// What any accepted navigation record must be: finite in every field, |lat| <= 90.
+inline void check_nav_record(const io::NavRecord& r) {
+  const double* f = &r.t;
+  for (std::size_t c = 0; c < io::kNavColumns; ++c)
+    if (!std::isfinite(f[c]))
+      finding("accepted a non-finite field");
+  if (!(std::abs(r.lat_deg) <= 90.0))
+    finding("accepted |lat| > 90");
 }
 
 }  // namespace strapbench::fuzz

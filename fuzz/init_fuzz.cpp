@@ -13,12 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   io::NavRecord r{};
   if (!fuzz::accepts([&] { r = io::parse_nav_record(fuzz::as_text(data, size), "--init"); }))
     return 0;
-  const double* f = &r.t;
-  for (std::size_t c = 0; c < io::kNavColumns; ++c)
-    if (!std::isfinite(f[c]))
-      fuzz::finding("accepted a non-finite field");
-  if (!(std::abs(r.lat_deg) <= 90.0))
-    fuzz::finding("accepted |lat| > 90");
+  fuzz::check_nav_record(r);
   if (!fuzz::accepts([&] { io::check_plausible(r, "--init"); }))
     return 0;
   const NavState<double> s = io::to_state(r);

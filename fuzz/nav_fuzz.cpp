@@ -69,14 +69,8 @@ constexpr const NavFormat& kFormat = format_named(FUZZ_FORMAT);
 void check_fields(const Records& records) {
   if (records.empty())
     fuzz::finding("accepted a file without records");
-  for (const io::NavRecord& r : records) {
-    const double* f = &r.t;
-    for (std::size_t c = 0; c < io::kNavColumns; ++c)
-      if (!std::isfinite(f[c]))
-        fuzz::finding("accepted a non-finite field");
-    if (!(std::abs(r.lat_deg) <= 90.0))
-      fuzz::finding("accepted |lat| > 90");
-  }
+  for (const io::NavRecord& r : records)
+    fuzz::check_nav_record(r);
 }
 
 }  // namespace
