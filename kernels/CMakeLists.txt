@@ -18,6 +18,11 @@ target_compile_options(strapbench_kernels INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,
 # both). Clang keeps the rule in its vectorizers. The batch path is explicit SIMD and loses nothing; the
 # scalar step loses what SLP gave it (bench/README.md).
 target_compile_options(strapbench_kernels INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU>:-fno-tree-slp-vectorize>)
+# The functional-iteration kernels build their Chebyshev tables at compile time (iteration/chebyshev.hpp):
+# fiter16's take more evaluation steps than Clang's default limit of 2^20 allows (GCC's loop limit is per
+# loop, and its default suffices).
+target_compile_options(strapbench_kernels INTERFACE
+                       $<$<COMPILE_LANG_AND_ID:CXX,Clang,AppleClang>:-fconstexpr-steps=268435456>)
 
 # The plain Eigen implementation of the seed's equations: the tests' cross-check and bench/'s baseline.
 # Not part of the installed package.
