@@ -93,8 +93,9 @@ TEST(Catalogue, ValidityBoundsAreWhereTheLeadingErrorTermStopsDominating) {
     EXPECT_GT(i.max_phi, 0.0) << i.name;
     EXPECT_LT(i.max_phi, std::numbers::pi) << i.name;  // below the aliasing bound every reader enforces
     // every entry but the series and Picard ones has cross-product coning
-    if (i.name != "taylor4" && !i.name.starts_with("fiter"))
+    if (i.name != "taylor4" && !i.name.starts_with("fiter")) {  // braces: EXPECT_LE is an if-else
       EXPECT_LE(i.max_phi, validity::kCrossProductConing) << i.name;
+    }
   });
 }
 
