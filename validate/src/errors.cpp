@@ -4,7 +4,10 @@
 #include <cmath>
 
 #include "strapbench/convert/attitude.hpp"
+#include "strapbench/convert/ecef.hpp"
+#include "strapbench/convert/ne_quaternion.hpp"
 #include "strapbench/earth/wgs84.hpp"
+#include "strapbench/lane/trig.hpp"
 
 namespace strapbench::validate {
 
@@ -16,33 +19,52 @@ void NavErrors::absorb(const NavErrors& e) {
   vert_m = std::max(vert_m, e.vert_m);
 }
 
+namespace {
+/// C_n^e v^n: the NED axes' ECEF components N = (−sφ cλ, −sφ sλ, cφ), E = (−sλ, cλ, 0),
+/// D = (−cφ cλ, −cφ sλ, −sφ) (convert/ne_quaternion.hpp's q_ne).
+Vec3<double> ecef_velocity(double lat, double lon, const Vec3<double>& v_n) {
+  const auto [s, c] = sin_cos(lat);
+  const auto [sl, cl] = sin_cos(lon);
+  return {-s * cl * v_n.x - sl * v_n.y - c * cl * v_n.z, -s * sl * v_n.x + cl * v_n.y - c * sl * v_n.z,
+          c * v_n.x - s * v_n.z};
+}
+
+/// Rotation vector of a unit quaternion, the shorter way round; atan2 keeps small angles accurate.
+Vec3<double> rotvec(const Quat<double>& q) {
+  const double sgn = q.w < 0 ? -1.0 : 1.0;
+  const Vec3<double> u = sgn * q.vec();
+  const double s = std::sqrt(norm2(u));
+  return s > 0 ? (2.0 * std::atan2(s, sgn * q.w) / s) * u : Vec3<double>::zero();
+}
+}  // namespace
+
 TruthEpoch truth_epoch(const io::NavRecord& truth) {
   constexpr double kDeg = M_PI / 180.0;
-  const double lat = truth.lat_deg * kDeg;
-  const auto r = wgs84::radii(lat);
-  return {quat_from_euler(Euler<double>{truth.roll_deg * kDeg, truth.pitch_deg * kDeg, truth.yaw_deg * kDeg}),
-          Vec3<double>{truth.v_N, truth.v_E, truth.v_D},
+  const double lat = truth.lat_deg * kDeg, lon = truth.lon_deg * kDeg;
+  const Quat<double> q_bn =
+      quat_from_euler(Euler<double>{truth.roll_deg * kDeg, truth.pitch_deg * kDeg, truth.yaw_deg * kDeg});
+  const Vec3<double> v_n{truth.v_N, truth.v_E, truth.v_D};
+  const auto [s, c] = sin_cos(lat);
+  const auto [sl, cl] = sin_cos(lon);
+  return {q_bn,
+          v_n,
           lat,
-          truth.lon_deg * kDeg,
+          lon,
           truth.h,
-          r.R_M + truth.h,
-          (r.R_N + truth.h) * std::cos(lat)};
+          quat_ne_from_geodetic(lat, lon) * q_bn,
+          ecef_velocity(lat, lon, v_n),
+          Vec3<double>{c * cl, c * sl, s}};
 }
 
 NavErrors nav_error(const TruthEpoch& t, const NavState<double>& est) {
-  // Rotation from truth to estimate; atan2 of the vector and scalar parts keeps small angles accurate.
-  const Quat<double> d = conj(t.q_bn) * est.q_bn;
-  const double angle = 2.0 * std::atan2(std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z), std::abs(d.w));
-  // The same rotation in NED, q_est ⊗ q_true*: its rotation vector's down component is the heading error.
-  const Quat<double> d_n = est.q_bn * conj(t.q_bn);
-  const double s_n = std::sqrt(d_n.x * d_n.x + d_n.y * d_n.y + d_n.z * d_n.z);
-  const double psi_d = s_n > 0 ? 2.0 * std::atan2(s_n, std::abs(d_n.w)) * std::abs(d_n.z) / s_n : 0.0;
-  // Longitude difference wrapped into (−π, π], so a date-line crossing is not a 40 000 km error.
-  const double dlon = std::remainder(est.lon - t.lon, 2.0 * M_PI);
-  const double north = (est.lat - t.lat) * t.m_per_rad_north;
-  const double east = dlon * t.m_per_rad_east;
-  const Vec3<double> dv = est.v_n - t.v_n;
-  return {angle, std::sqrt(norm2(dv)), std::hypot(north, east), std::abs(est.h - t.h), psi_d};
+  const Quat<double> q_be = quat_ne_from_geodetic(est.lat, est.lon) * est.q_bn;
+  // The rotation from the true to the estimated attitude, in ECEF: q_be,est = q(ψ^e) ⊗ q_be,true.
+  const Vec3<double> psi_e = rotvec(q_be * conj(t.q_be));
+  const Vec3<double> dr = ecef_difference(est.lat, est.lon, est.h, t.lat, t.lon, t.h);
+  const Vec3<double> dr_h = dr - dot(dr, t.up_e) * t.up_e;
+  const Vec3<double> dv = ecef_velocity(est.lat, est.lon, est.v_n) - t.v_e;
+  return {std::sqrt(norm2(psi_e)), std::sqrt(norm2(dv)), std::sqrt(norm2(dr_h)), std::abs(est.h - t.h),
+          std::abs(dot(psi_e, t.up_e))};
 }
 
 NavErrors nav_error(const io::NavRecord& truth, const NavState<double>& est) {
