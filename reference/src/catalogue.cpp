@@ -6,6 +6,7 @@
 #include "strapbench/reference/motions/drive.hpp"
 #include "strapbench/reference/motions/flight.hpp"
 #include "strapbench/reference/motions/high_dynamics.hpp"
+#include "strapbench/reference/motions/polar.hpp"
 #include "strapbench/reference/motions/sculling.hpp"
 #include "strapbench/reference/motions/stationary.hpp"
 
@@ -22,8 +23,9 @@ MotionInfo describe() {
 const std::vector<MotionInfo>& motions() {
   using namespace motion;
   static const std::vector<MotionInfo> list = {
-      describe<Stationary>(), describe<Cruise>(), describe<Coning>(), describe<Sculling>(),
-      describe<SpinCone>(),   describe<Drive>(),  describe<Flight>(), describe<HighDynamics>()};
+      describe<Stationary>(), describe<Cruise>(),   describe<Coning>(),    describe<Sculling>(),
+      describe<SpinCone>(),   describe<Drive>(),    describe<Flight>(),    describe<HighDynamics>(),
+      describe<Transpolar>(), describe<PoleRest>(), describe<PoleCircle>()};
   return list;
 }
 

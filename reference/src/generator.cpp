@@ -58,6 +58,16 @@ io::NavRecord nav_record(const Kinematics& k) {
           deg(e.yaw)};
 }
 
+EcefRecord ecef_record(const Kinematics& k) {
+  return {static_cast<double>(k.t),
+          to_double(k.r_e),
+          to_double(k.v_e),
+          static_cast<double>(k.q_be.w),
+          static_cast<double>(k.q_be.x),
+          static_cast<double>(k.q_be.y),
+          static_cast<double>(k.q_be.z)};
+}
+
 ReferenceData generate(const Trajectory& tr, const GenerateOptions& opt) {
   const long n = sample_count(opt.rate, opt.duration);
   ReferenceData d;
@@ -66,14 +76,19 @@ ReferenceData generate(const Trajectory& tr, const GenerateOptions& opt) {
   d.rule.subintervals *= opt.subinterval_factor;
   d.imu.resize(n);
   d.truth.resize(n + 1);
-  d.truth[0] = nav_record(tr.at(opt.t0));
+  d.truth_ecef.resize(n + 1);
+  const Kinematics k0 = tr.at(opt.t0);
+  d.truth[0] = nav_record(k0);
+  d.truth_ecef[0] = ecef_record(k0);
   const QuadratureRule rule = d.rule;
 #pragma omp parallel for schedule(static)
   for (long k = 1; k <= n; ++k) {
     const double t_a = epoch(opt.t0, opt.rate, k - 1), t_b = epoch(opt.t0, opt.rate, k);
     const Increments inc = integrate(tr, t_a, t_b, rule);
     d.imu[k - 1] = {t_b, to_double(inc.dtheta), to_double(inc.dvel)};
-    d.truth[k] = nav_record(tr.at(t_b));
+    const Kinematics kb = tr.at(t_b);
+    d.truth[k] = nav_record(kb);
+    d.truth_ecef[k] = ecef_record(kb);
   }
   return d;
 }

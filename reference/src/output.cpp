@@ -6,6 +6,7 @@
 #include "strapbench/earth/wgs84.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/nav_file.hpp"
+#include "strapbench/io/number_text.hpp"
 #include "strapbench/io/text_table.hpp"
 
 #ifndef STRAPBENCH_VERSION
@@ -29,7 +30,17 @@ std::string num(double x) {
   std::snprintf(buf, sizeof buf, "%.17g", x);
   return buf;
 }
+constexpr const char* kTruthEcefFile = "truth_ecef.txt";
+constexpr const char* kTruthEcefHeader =
+    "# time[s] x y z [m] v_x v_y v_z [m/s] (ECEF, WGS84; velocity relative to the Earth) q_be w x y z (body "
+    "FRD "
+    "to ECEF)\n";
 }  // namespace
+
+std::string truth_ecef_text(const std::vector<EcefRecord>& records) {
+  return io::format_table(kTruthEcefHeader, reinterpret_cast<const double*>(records.data()), records.size(),
+                          11);
+}
 
 std::string meta_json(const MotionInfo& motion, const ParamValues& params, const GenerateOptions& opt,
                       const ReferenceData& data, const std::string& extra_member, io::FileFormat format,
@@ -58,7 +69,10 @@ std::string meta_json(const MotionInfo& motion, const ParamValues& params, const
        ", \"gravity\": " + quoted(std::string(gravity.name)) +
        ", \"gravity_source\": " + quoted(std::string(gravity.source)) + "},\n";
   const std::string ext = io::extension(format);
-  j += "  \"files\": {\"imu\": \"imu" + ext + "\", \"truth\": \"truth" + io::nav_extension(format) + "\"},\n";
+  j += "  \"files\": {\"imu\": \"imu" + ext + "\", \"truth\": \"truth" + io::nav_extension(format) +
+       "\", \"truth_ecef\": \"" + std::string(kTruthEcefFile) + "\"},\n";
+  const std::string header(kTruthEcefHeader);
+  j += "  \"truth_ecef_columns\": " + quoted(header.substr(2, header.size() - 3)) + ",\n";  // no "# ", no \\n
   if (format == io::FileFormat::kf_gins)  // the GPS time of t = 0 in truth.nav's week, seconds of week
     j += "  \"gps_start\": {\"week\": " + std::to_string(gps_start.week) +
          ", \"sow\": " + num(gps_start.sow) + "},\n";
@@ -80,6 +94,7 @@ void write_reference(const std::string& dir, const MotionInfo& motion, const Par
   io::write_imu_file((d / ("imu" + ext)).string(), data.imu);
   io::write_nav_file((d / ("truth" + std::string(io::nav_extension(format)))).string(), data.truth, format,
                      io::GpsClock(gps_start));
+  io::write_file_atomic((d / kTruthEcefFile).string(), truth_ecef_text(data.truth_ecef));
   if (extra)
     io::write_imu_file((d / (extra->file + ext)).string(), extra->imu);
   io::write_file_atomic((d / "meta.json").string(),

@@ -94,7 +94,7 @@ Increments integrate(const Trajectory& tr, Real a, Real b, const QuadratureRule&
 }
 
 Quat<Real> q_bi(const Kinematics& k, Real t_ref) {
-  return q_ei(k.t - t_ref) * q_ne(k.lat, k.lon) * k.q_bn;
+  return q_ei(k.t - t_ref) * k.q_be;  // q_be, not q_ne(φ, λ) ⊗ q_bn: exact on a pole too
 }
 
 BodyInterval body_interval(const Trajectory& tr, Real a, Real b, const QuadratureRule& rule) {

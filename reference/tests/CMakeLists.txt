@@ -11,3 +11,4 @@ strapbench_add_test(NAME reference_mechanize_test SOURCES mechanize_test.cpp LIB
 target_compile_definitions(reference_mechanize_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
 add_dependencies(reference_mechanize_test strapbench)
 strapbench_add_test(NAME reference_body_interval_test SOURCES body_interval_test.cpp LIBS ${_libs} LABELS unit)
+strapbench_add_test(NAME reference_polar_test SOURCES polar_test.cpp LIBS ${_libs} LABELS unit)

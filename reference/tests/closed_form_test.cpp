@@ -190,11 +190,13 @@ void expect_ecef_agrees(const M& m, double t, Worst& worst) {
 TEST(ReferenceClosedForm, NedDerivationAgreesWithAnIndependentEcefDerivation) {
   Worst worst;
   test::for_each_motion([&](const auto& m) {
-    for (const double t : {0.0, 0.37, 15.2, 101.0, 143.0, 271.5, 441.0, 599.0})
-      expect_ecef_agrees(m, t, worst);
+    using M = std::decay_t<decltype(m)>;
+    if constexpr (!kHasEcefPose<M>)  // the polar motions: polar_test.cpp
+      for (const double t : {0.0, 0.37, 15.2, 101.0, 143.0, 271.5, 441.0, 599.0})
+        expect_ecef_agrees(m, t, worst);
   });
   std::printf(
-      "[ measured ] NED vs ECEF, all motions: |df|/(1+|f|) %.2e, |dw|/(1+|w|) %.2e, |dv|/(1+|v|) %.2e\n",
+      "[ measured ] NED vs ECEF, all NED motions: |df|/(1+|f|) %.2e, |dw|/(1+|w|) %.2e, |dv|/(1+|v|) %.2e\n",
       worst.f, worst.w, worst.v);
 }
 

@@ -1,5 +1,6 @@
 // A loose cross-check of the differentiation: the jets' v^n, dv^n/dt, ω_nb^b and hence f^b, ω_ib^b against
-// fourth-order central differences of the truth itself (position through ECEF, velocity, attitude).
+// fourth-order central differences of the truth itself (position through ECEF, velocity, attitude), for every
+// motion (the polar ones too: polar_test.cpp differences r_e and q_be across the pole itself).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -49,8 +50,11 @@ TEST(ReferenceFiniteDifference, JetDerivativesAgreeWithCentralDifferencesOfTheTr
       const Kinematics k = tr.at(t);
       const Quat<Real> q_ne_t = q_ne(k.lat, k.lon);
       // Velocity: d r_e/dt = C_n^e v^n (the Earth-fixed velocity).
-      const Vec3<Real> v_fd =
-          central([&](Real s) { return ecef(tr.at(s)); }, t, 1e-4L);  // ECEF: 6e6 m, needs a longer δ
+      // ECEF: 6e6 m, needs a longer δ. A motion posed in ECEF has its r_e (rounded like the reference's
+      // sin/cos, ~6e-10 m) and its (φ, λ) only through the geodetic inversion: its slow motions take δ = 1e-3
+      // s.
+      const Vec3<Real> v_fd = kHasEcefPose<M> ? central([&](Real s) { return tr.at(s).r_e; }, t, 1e-3L)
+                                              : central([&](Real s) { return ecef(tr.at(s)); }, t, 1e-4L);
       const double ev = norm(rotate(q_ne_t, k.v_n) - v_fd) / (1 + norm(v_fd));
       // Acceleration dv^n/dt.
       const Vec3<Real> a_fd = central([&](Real s) { return tr.at(s).v_n; }, t, d);

@@ -29,8 +29,8 @@ TEST(ReferenceParams, UnitsConvertToSi) {
 }
 
 TEST(ReferenceParams, CatalogueHasEveryMotionWithDocumentedParameters) {
-  for (const char* name :
-       {"stationary", "cruise", "coning", "sculling", "spin-cone", "drive", "flight", "high-dynamics"}) {
+  for (const char* name : {"stationary", "cruise", "coning", "sculling", "spin-cone", "drive", "flight",
+                           "high-dynamics", "transpolar", "pole-rest", "pole-circle"}) {
     const MotionInfo* m = find_motion(name);
     ASSERT_NE(m, nullptr) << name;
     EXPECT_FALSE(m->physics.empty());
@@ -64,7 +64,9 @@ TEST(ReferenceParams, OverridesAndErrors) {
   for (const Bad& c :
        {Bad{"nosuch", "", "unknown motion 'nosuch'"}, Bad{"coning", "beta=1deg", "no parameter 'beta'"},
         Bad{"coning", "alpha=1m", "unknown unit 'm'"}, Bad{"coning", "alpha", "not name=value"},
-        Bad{"coning", "alpha=1deg,alpha=2deg", "twice"}, Bad{"stationary", "lat=95deg", "outside"}})
+        Bad{"coning", "alpha=1deg,alpha=2deg", "twice"}, Bad{"stationary", "lat=95deg", "outside"},
+        Bad{"stationary", "lat=89.5deg", "outside"}, Bad{"pole-rest", "pole=0", "pole=1 (north) or pole=-1"},
+        Bad{"pole-circle", "pole=0.5", "pole=1 (north) or pole=-1"}})
     EXPECT_NE(message([&] { make_motion(c.motion, c.params, nullptr); }).find(c.says), std::string::npos)
         << c.motion << " " << c.params;
   EXPECT_THROW(sample_count(0.5, 10), io::InputError);

@@ -10,6 +10,7 @@
 #include "strapbench/reference/motions/drive.hpp"
 #include "strapbench/reference/motions/flight.hpp"
 #include "strapbench/reference/motions/high_dynamics.hpp"
+#include "strapbench/reference/motions/polar.hpp"
 #include "strapbench/reference/motions/sculling.hpp"
 #include "strapbench/reference/motions/stationary.hpp"
 
@@ -20,7 +21,7 @@ M make(const std::string& params = "") {
   return M(resolve_params(M::params(), params, M::kName));
 }
 
-/// Calls f(motion) for one default instance of every motion type.
+/// Calls f(motion) for one instance of every motion type (the polar ones with an ECEF pose).
 template <class F>
 void for_each_motion(F&& f) {
   using namespace motion;
@@ -32,6 +33,10 @@ void for_each_motion(F&& f) {
   f(make<Drive>());
   f(make<Flight>());
   f(make<HighDynamics>());
+  f(make<Transpolar>(
+      "t_pole=100s,lon=30deg,roll=2deg,pitch=1deg"));  // the tests' times 99.7, 100 s straddle it
+  f(make<PoleRest>("roll=5deg,pitch=-3deg,yaw=40deg"));
+  f(make<PoleCircle>("pole=-1,lon=20deg"));
 }
 
 inline double norm(const Vec3<Real>& v) {

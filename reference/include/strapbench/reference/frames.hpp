@@ -2,6 +2,8 @@
 // Used for the body's attitude relative to inertial space over an interval (interval.hpp).
 #pragma once
 
+#include <cmath>
+
 #include "strapbench/earth/wgs84.hpp"
 #include "strapbench/lane/quat.hpp"
 #include "strapbench/reference/jet.hpp"
@@ -20,6 +22,35 @@ inline Quat<S> axis_quat(int axis, const S& angle) {
 template <class S>
 inline Quat<S> q_ne(const S& lat, const S& lon) {
   return axis_quat(2, lon) * axis_quat(1, S(-0.5L * kPi) - lat);
+}
+
+/// ECEF position of a geodetic point, in Real with the reference's sin/cos (convert/ecef.hpp's formula).
+inline Vec3<Real> ecef_from_geodetic_real(Real lat, Real lon, Real h) {
+  const auto [sl, cl] = sin_cos(lat);
+  const auto [so, co] = sin_cos(lon);
+  const Real R_N = wgs84::radii_from_sin(sl).R_N;
+  return {(R_N + h) * cl * co, (R_N + h) * cl * so, (R_N * Real(1.0 - wgs84::kE2) + h) * sl};
+}
+
+/// Geodetic (φ, λ, h) of an ECEF point in Real, exact at the poles. The fixed-point iteration of
+/// convert/ecef.hpp, φ ← atan2(z + e² R_N(φ) sin φ, p), with long double atan2 (atan2l) and 12 passes (the
+/// error shrinks by e² ≈ 0.0067 a pass: 1e-26 after 12); h = p cos φ + z sin φ − a √(1 − e² sin²φ), no 1/cos
+/// φ. Pole convention (README.md): on the axis (x = y = 0) λ = atan2(0, 0) = 0 and φ = ±π/2 exactly as Real.
+struct Geodetic {
+  Real lat, lon, h;
+};
+inline Geodetic geodetic_from_ecef_real(const Vec3<Real>& r_e) {
+  const Real p = std::hypot(r_e.x, r_e.y);
+  Geodetic g;
+  g.lon = (r_e.x == 0 && r_e.y == 0) ? Real(0) : std::atan2(r_e.y, r_e.x);
+  g.lat = std::atan2(r_e.z, p * Real(1.0 - wgs84::kE2));
+  for (int i = 0; i < 12; ++i) {
+    const Real s = std::sin(g.lat);
+    g.lat = std::atan2(r_e.z + Real(wgs84::kE2) * wgs84::radii_from_sin(s).R_N * s, p);
+  }
+  const Real s = std::sin(g.lat), c = std::cos(g.lat);
+  g.h = p * c + r_e.z * s - Real(wgs84::kA) * std::sqrt(wgs84::w2_from_sin(s));
+  return g;
 }
 
 /// q_ei: ECEF at time t0 + dt → inertial frame aligned with ECEF at t0 (the Earth turns by ω_e dt about z).

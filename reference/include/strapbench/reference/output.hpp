@@ -1,5 +1,5 @@
 // Writing a reference run: DIR/imu.txt, DIR/truth.txt (io's writers; imu.npy, truth.npy as NumPy's
-// format) and DIR/meta.json, each atomically.
+// format), DIR/truth_ecef.txt (always text) and DIR/meta.json, each atomically.
 #pragma once
 
 #include <string>
@@ -18,6 +18,10 @@ std::string meta_json(const MotionInfo& motion, const ParamValues& params, const
                       const ReferenceData& data, const std::string& extra_member = "",
                       io::FileFormat format = io::FileFormat::text, const io::GpsTime& gps_start = {});
 
+/// truth_ecef.txt's text: a '#' header naming the 11 columns, then one row per epoch (t, r_e, v_e, q_be) in
+/// io's number format (the shortest text that reads back to the same double: ≤ 17 significant digits).
+std::string truth_ecef_text(const std::vector<EcefRecord>& records);
+
 /// Files written beside the exact ones (e.g. the increments through an IMU error model) and what
 /// meta.json says of them: `json` is one JSON member, `"name": value`, inserted before "tool".
 struct ExtraOutput {
@@ -26,7 +30,7 @@ struct ExtraOutput {
   std::string json;
 };
 
-/// Creates `dir` if needed and writes the three files (and `extra`, if given), as text or .npy, or with
+/// Creates `dir` if needed and writes the four files (and `extra`, if given), as text or .npy, or with
 /// kf_gins the truth as truth.nav in KF-GINS' 11 columns (its times from `gps_start`, the GPS time of
 /// t = 0; the IMU files stay text); meta.json last, so that its presence means the run is complete.
 void write_reference(const std::string& dir, const MotionInfo& motion, const ParamValues& params,

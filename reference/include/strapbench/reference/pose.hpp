@@ -15,6 +15,14 @@ struct Pose {
   Quat<S> q_bn;  ///< attitude, body (FRD) to NED; unit norm for every t
 };
 
+/// Position and attitude in Earth-centred Earth-fixed axes: the pose of a motion that crosses or sits on a
+/// pole, where (φ, λ) and the NED frame are singular. kinematics.hpp derives it in ECEF, without (φ, λ).
+template <class S>
+struct EcefPose {
+  Vec3<S> r_e;   ///< position, ECEF [m]
+  Quat<S> q_be;  ///< attitude, body (FRD) to ECEF; unit norm for every t
+};
+
 /// How fast a motion varies, for the quadrature to resolve it (quadrature.hpp):
 ///   omega: the highest angular frequency [rad/s] of its sinusoidal parts, counting sums of frequencies
 ///          that products create (a roll at 9 Hz on a vibration at 12 Hz: 21 Hz);

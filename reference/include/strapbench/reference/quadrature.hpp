@@ -45,7 +45,7 @@ struct BodyInterval {
 BodyInterval body_interval(const Trajectory& tr, Real a, Real b, const QuadratureRule& rule);
 
 /// Body attitude relative to the inertial frame that coincides with ECEF at time t_ref:
-/// q_bi(t) = q_ei(t − t_ref) ⊗ q_ne(φ, λ) ⊗ q_bn.
+/// q_bi(t) = q_ei(t − t_ref) ⊗ q_be (= q_ei ⊗ q_ne(φ, λ) ⊗ q_bn away from the poles).
 Quat<Real> q_bi(const Kinematics& k, Real t_ref);
 
 }  // namespace strapbench::reference
