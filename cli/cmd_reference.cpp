@@ -30,6 +30,8 @@ Writes the exact, error-free output of an ideal IMU on an analytic motion:
   DIR/imu.txt    increments per sample (the file `strapbench mechanize --imu` reads), full precision
   DIR/truth.txt  the true navigation state: the initial epoch, then one line per sample (mechanize's format;
                  `strapbench mechanize --imu DIR/imu.txt --init-file DIR/truth.txt` starts from its first line)
+  DIR/truth_ecef.txt  the same epochs, pole-safe: t, ECEF x y z [m], v_x v_y v_z [m/s], q_be w x y z
+                 (body to ECEF); always text (reference/README.md: the pole convention of truth.txt)
   DIR/meta.json  motion, parameters, rate, duration, quadrature, Earth model, tool version
   DIR/imu_corrupted.txt  with --imu-errors: the same increments through the IMU error model (NOTES.md §3),
                  vehicle I's draw for seed S (what `strapbench montecarlo --seed S` gives vehicle I);
@@ -111,6 +113,23 @@ std::string first_nonfinite(const std::vector<io::NavRecord>& truth) {
   }
   return "";
 }
+
+/// The same for the ECEF truth's epochs.
+std::string first_nonfinite(const std::vector<reference::EcefRecord>& truth) {
+  const char* names[] = {"x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz"};
+  char buf[200];
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    const reference::EcefRecord& r = truth[k];
+    const double v[] = {r.r_e.x, r.r_e.y, r.r_e.z, r.v_e.x, r.v_e.y, r.v_e.z, r.qw, r.qx, r.qy, r.qz};
+    for (int f = 0; f < 10; ++f)
+      if (!std::isfinite(v[f])) {
+        std::snprintf(buf, sizeof buf, "went non-finite at ECEF truth epoch %zu (t = %.17g s): %s = %g", k,
+                      r.t, names[f], v[f]);
+        return buf;
+      }
+  }
+  return "";
+}
 }  // namespace
 
 int cmd_reference(int argc, char** argv, int first) {
@@ -160,9 +179,11 @@ int cmd_reference(int argc, char** argv, int first) {
   opt.rate = rate ? io::parse_finite(*rate, "--rate") : 1000.0;
   opt.duration = duration ? io::parse_finite(*duration, "--duration") : motion.default_duration;
   const long count = reference::sample_count(opt.rate, opt.duration);  // range checks before any work
-  // Per sample: the IMU and truth records and their text (~170 and ~250 B), and the corrupted copy.
-  const double per_sample = double(sizeof(io::ImuRecord) + sizeof(io::NavRecord)) + 420.0 +
-                            (grade ? double(sizeof(io::ImuRecord)) + 170.0 : 0.0);
+  // Per sample: the IMU, truth and ECEF truth records and their text (~170, ~250 and ~270 B), and the
+  // corrupted copy.
+  const double per_sample =
+      double(sizeof(io::ImuRecord) + sizeof(io::NavRecord) + sizeof(reference::EcefRecord)) + 690.0 +
+      (grade ? double(sizeof(io::ImuRecord)) + 170.0 : 0.0);
   char what[100];
   std::snprintf(what, sizeof what, "--rate %g --duration %g", opt.rate, opt.duration);
   require_memory(what, double(count) * per_sample,
@@ -173,6 +194,8 @@ int cmd_reference(int argc, char** argv, int first) {
   std::string bad = first_nonfinite(data.imu, "IMU");
   if (bad.empty())
     bad = first_nonfinite(data.truth);
+  if (bad.empty())
+    bad = first_nonfinite(data.truth_ecef);
   if (!bad.empty()) {
     std::fprintf(stderr, "strapbench reference: error: %s %s; nothing written\n", motion.name.c_str(),
                  bad.c_str());
