@@ -59,13 +59,15 @@ io::NavRecord nav_record(const Kinematics& k) {
 }
 
 EcefRecord ecef_record(const Kinematics& k) {
-  return {static_cast<double>(k.t),
-          to_double(k.r_e),
-          to_double(k.v_e),
-          static_cast<double>(k.q_be.w),
-          static_cast<double>(k.q_be.x),
-          static_cast<double>(k.q_be.y),
-          static_cast<double>(k.q_be.z)};
+  // + 0.0 turns −0 into +0 (IEEE round to nearest): on the axis x and y are written as 0, not -0.
+  auto d = [](Real x) { return static_cast<double>(x) + 0.0; };
+  return {d(k.t),
+          {d(k.r_e.x), d(k.r_e.y), d(k.r_e.z)},
+          {d(k.v_e.x), d(k.v_e.y), d(k.v_e.z)},
+          d(k.q_be.w),
+          d(k.q_be.x),
+          d(k.q_be.y),
+          d(k.q_be.z)};
 }
 
 ReferenceData generate(const Trajectory& tr, const GenerateOptions& opt) {

@@ -65,8 +65,7 @@ TEST(ReferenceParams, OverridesAndErrors) {
        {Bad{"nosuch", "", "unknown motion 'nosuch'"}, Bad{"coning", "beta=1deg", "no parameter 'beta'"},
         Bad{"coning", "alpha=1m", "unknown unit 'm'"}, Bad{"coning", "alpha", "not name=value"},
         Bad{"coning", "alpha=1deg,alpha=2deg", "twice"}, Bad{"stationary", "lat=95deg", "outside"},
-        Bad{"stationary", "lat=89.5deg", "outside"}, Bad{"pole-rest", "pole=0", "pole=1 (north) or pole=-1"},
-        Bad{"pole-circle", "pole=0.5", "pole=1 (north) or pole=-1"}})
+        Bad{"stationary", "lat=89.5deg", "outside"}, Bad{"pole-rest", "pole=2", "outside"}})
     EXPECT_NE(message([&] { make_motion(c.motion, c.params, nullptr); }).find(c.says), std::string::npos)
         << c.motion << " " << c.params;
   EXPECT_THROW(sample_count(0.5, 10), io::InputError);

@@ -3,7 +3,6 @@
 // says what truth.txt holds on the axis.
 #pragma once
 
-#include "strapbench/io/error.hpp"
 #include "strapbench/reference/frames.hpp"
 #include "strapbench/reference/motions/common.hpp"
 
@@ -14,15 +13,13 @@ namespace polar {
 inline Real pole_radius() {
   return wgs84::radii_from_sin(Real(1)).R_N;
 }
-/// `pole=1` (north) or `pole=-1` (south); anything else is an input error.
-inline double pole_sign(const ParamValues& p, const char* motion) {
-  const double s = p.get("pole");
-  if (s != 1.0 && s != -1.0)
-    throw io::InputError(std::string("--param pole: ") + motion + " takes pole=1 (north) or pole=-1 (south)");
-  return s;
+/// `pole=1` north, `pole=-1` south: the sign decides (≥ 0 north), so every value of the declared range is a
+/// pole (the catalogue's ranges are the whole contract: fuzz/param_fuzz.cpp).
+inline double pole_sign(const ParamValues& p) {
+  return p.get("pole") >= 0 ? 1.0 : -1.0;
 }
 inline ParamSpec pole_spec() {
-  return {"pole", Quantity::kNumber, 1.0, "", "1: north pole, -1: south pole", -1.0, 1.0};
+  return {"pole", Quantity::kNumber, 1.0, "", "1: north pole, -1: south pole (the sign decides)", -1.0, 1.0};
 }
 }  // namespace polar
 
@@ -94,7 +91,7 @@ struct PoleRest {
             angle_spec("yaw", 0.0, "yaw against the lon=0 meridian's north", -360, 360)};
   }
   explicit PoleRest(const ParamValues& p)
-      : sign(polar::pole_sign(p, kName)),
+      : sign(polar::pole_sign(p)),
         h(p.get("h")),
         roll(p.get("roll")),
         pitch(p.get("pitch")),
@@ -129,7 +126,7 @@ struct PoleCircle {
             {"speed", Quantity::kSpeed, 20.0, "m/s", "ground speed", 0.0, 1000.0}};
   }
   explicit PoleCircle(const ParamValues& p)
-      : sign(polar::pole_sign(p, kName)),
+      : sign(polar::pole_sign(p)),
         lon0(p.get("lon")),
         h(p.get("h")),
         radius(p.get("radius")),
