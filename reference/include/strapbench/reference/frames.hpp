@@ -35,7 +35,8 @@ inline Vec3<Real> ecef_from_geodetic_real(Real lat, Real lon, Real h) {
 /// Geodetic (φ, λ, h) of an ECEF point in Real, exact at the poles. The fixed-point iteration of
 /// convert/ecef.hpp, φ ← atan2(z + e² R_N(φ) sin φ, p), with long double atan2 (atan2l) and 12 passes (the
 /// error shrinks by e² ≈ 0.0067 a pass: 1e-26 after 12); h = p cos φ + z sin φ − a √(1 − e² sin²φ), no 1/cos
-/// φ. Pole convention (README.md): on the axis (x = y = 0) λ = atan2(0, 0) = 0 and φ = ±π/2 exactly as Real.
+/// φ. Pole convention (README.md): on the axis (x = y = 0) λ = 0, set (atan2(±0, ±0) can give ±π), and
+/// φ = atan2(±z, 0) = ±π/2 as Real.
 struct Geodetic {
   Real lat, lon, h;
 };
