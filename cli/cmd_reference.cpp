@@ -179,10 +179,10 @@ int cmd_reference(int argc, char** argv, int first) {
   opt.rate = rate ? io::parse_finite(*rate, "--rate") : 1000.0;
   opt.duration = duration ? io::parse_finite(*duration, "--duration") : motion.default_duration;
   const long count = reference::sample_count(opt.rate, opt.duration);  // range checks before any work
-  // Per sample: the IMU, truth and ECEF truth records and their text (~170, ~250 and ~270 B), and the
-  // corrupted copy.
+  // Per sample: the IMU and truth records and their text (~170 and ~250 B), the ECEF truth's record and
+  // text (~140 B: 134 B a line for transpolar), and the corrupted copy.
   const double per_sample =
-      double(sizeof(io::ImuRecord) + sizeof(io::NavRecord) + sizeof(reference::EcefRecord)) + 690.0 +
+      double(sizeof(io::ImuRecord) + sizeof(io::NavRecord) + sizeof(reference::EcefRecord)) + 560.0 +
       (grade ? double(sizeof(io::ImuRecord)) + 170.0 : 0.0);
   char what[100];
   std::snprintf(what, sizeof what, "--rate %g --duration %g", opt.rate, opt.duration);

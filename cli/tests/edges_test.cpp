@@ -39,7 +39,7 @@ TEST_F(Cli, ReferenceNamesTheFirstNonFiniteSampleAndWritesNothing) {
   const Result m = run("reference flight --rate 100 --duration 10 --max-memory 1e-4 --out " + path("ref"));
   EXPECT_EQ(m.code, 2);
   EXPECT_TRUE(has(m,
-                  "--rate 100 --duration 10: the run needs about 0.000556 GB (1000 samples, 556 B each), "
+                  "--rate 100 --duration 10: the run needs about 0.000784 GB (1000 samples, 784 B each), "
                   "more than the 0.0001 GB of --max-memory"))
       << m.err;
   EXPECT_FALSE(fs::exists(path("ref")));
