@@ -139,7 +139,7 @@ TEST(ReferencePolar, PolarMotionsAgreeWithTheirNedFormsAwayFromThePole) {
     for (const double t : {0.0, 33.3, 301.0, 599.0})
       expect_same(kinematics(pc, Real(t)), kinematics(pc_ned, Real(t)), "pole-circle", t, worst);
   }
-  worst.print("transpolar (lat <= 89.8 deg), pole-circle: ECEF vs their NED forms");
+  worst.print("transpolar (lat <= 89.7 deg), pole-circle (89.97 deg): ECEF vs their NED forms");
 }
 
 TEST(ReferencePolar, PoleRestReadsEarthRateAndPolarGravity) {
