@@ -26,3 +26,4 @@ strapbench_add_test(NAME kernels_rotvec_dcm_test SOURCES rotvec_dcm_test.cpp LIB
 strapbench_add_test(NAME kernels_wgs84_published_test SOURCES wgs84_published_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_gravity_models_test SOURCES gravity_models_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_functional_iteration_test SOURCES functional_iteration_test.cpp LIBS ${_libs} strapbench_census LABELS unit)
+strapbench_add_test(NAME kernels_wander_test SOURCES wander_test.cpp LIBS ${_libs} LABELS unit)

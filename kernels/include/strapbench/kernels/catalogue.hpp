@@ -12,6 +12,7 @@
 #include "strapbench/kernels/multi_sample.hpp"
 #include "strapbench/kernels/seed.hpp"
 #include "strapbench/kernels/seed_variants.hpp"
+#include "strapbench/kernels/wander.hpp"
 
 namespace strapbench {
 
@@ -26,6 +27,7 @@ using Catalogue =
                SeedDcm, SeedGravityPrevious, SeedGravityTwoPass, SeedPositionRectangular,
                SeedPositionTrapezoidal,
                SeedPositionQne,  // one-axis variations of seed
+               SeedWander,       // seed in the wander-azimuth frame (pole-safe)
                Quat2, Quat3, Quat4, Quat5, Quat2Series2, Quat4Series4, Quat2Qne,  // N-sample quaternion
                Quat2Rot2, Quat3Rot2, Quat4Rot2, Quat5Rot2,  // N-sample, second-order rotation terms
                Dcm4Exact, Dcm4Exp3, Dcm4Exp3Ortho16, Dcm4Exp2, Dcm4Exp1,  // 4-sample DCM
