@@ -2,7 +2,9 @@
 // turned from NED by the wander angle α about it, no vertical transport rate: ρ_z = 0; Savage, Strapdown
 // Analytics ch. 4–5, and JGCD 21(2), 1998, Part 2; Titterton & Weston 2004 §3.7). Attitude q_bw, velocity
 // v^w, position q_ne (convert/ne_quaternion.hpp, whose α is the wander angle) and h:
-//   attitude: one-plus-previous coning, exact q(ϕ), ζ = (ω_ie^w + ρ^w) Δt at t_{k−1};
+//   attitude: one-plus-previous coning, exact q(ϕ), ζ = (ω_ie^w + ρ^w) Δt at the extrapolated mid-point (the
+//             seed's t_{k−1} would be first order here: ω_iw^w turns with α whenever v_E ≠ 0; NOTES.md §4's
+//             erratum, as seed-zeta-mid);
 //   velocity: rotation + one-plus-previous sculling, [I − ½ζ×] and g^w − (2ω_ie^w + ρ^w) × v^w at the
 //             extrapolated mid-point;
 //   position: h with the mean v_D, q_ne(k) = q_ne(k−1) ⊗ q(ρ̄^w Δt), ρ̄ of the mean velocity at the mid-point.
