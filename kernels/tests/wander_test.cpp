@@ -229,8 +229,9 @@ TEST(SeedWander, ViewAtThePoleIsConsistentWithQne) {
 }
 
 /// One hour at 100 Hz at rest at latitude `lat` (λ = 0) with the closed-form increments
-/// ω_ib^b = C_nb ω_ie^n, f^b = −C_nb g^n; `exact_pole` puts q_ne exactly on the pole (w = z = 0) with a
-/// wander angle of 1 rad. Worst position, speed and Earth-frame attitude errors.
+/// ω_ib^b = C_nb ω_ie^n, f^b = −C_nb g^n; `exact_pole` puts q_ne exactly on the pole (w = z = 0 at the north
+/// pole, x = y = 0 at the south) with a wander angle of 1 rad. Worst position, speed and Earth-frame attitude
+/// errors.
 template <class K>
 Errors rest(double lat, bool exact_pole) {
   const double h = 250.0, dt = 0.01;
@@ -239,7 +240,10 @@ Errors rest(double lat, bool exact_pole) {
   NavState<double> s = NavState<double>::initial(q0, Vec3<double>::zero(), lat, 0.0, h);
   if (exact_pole) {
     s.q_ne = quat_ne_from_geodetic(lat, 0.0) * Quat<double>{std::cos(0.5), 0.0, 0.0, std::sin(0.5)};
-    s.q_ne.w = s.q_ne.z = 0.0;
+    if (lat > 0)
+      s.q_ne.w = s.q_ne.z = 0.0;
+    else
+      s.q_ne.x = s.q_ne.y = 0.0;
   }
   const EarthView truth = earth_view(NavState<double>::initial(q0, Vec3<double>::zero(), lat, 0.0, h));
   Errors worst{0.0, 0.0, 0.0};
@@ -257,11 +261,12 @@ Errors rest(double lat, bool exact_pole) {
 
 /// Rounding level for 360000 identical steps: the step's own rounding (≈ 1e-16 relative, the in/out
 /// conversion's two quaternion products included) repeats identically at rest and adds up linearly:
-/// 360000 × 2.2e-16 = 8e-11 rad of attitude. The seed's own test (seed_test.cpp) allows 1e-8 rad, 1e-6 m/s,
-/// 1e-3 m for the same hour at mid latitudes.
+/// 360000 × 2.2e-16 = 8e-11 rad of attitude. The seed's own floor for this hour at 45° is 5.7e-5 m,
+/// 1.0e-7 m/s, 3.5e-11 rad (OneHourAtRestNearThePoleLikeTheSeed prints it); seed_test.cpp allows 1e-3 m,
+/// 1e-6 m/s, 1e-8 rad.
 void expect_rounding_level(const Errors& e) {
   EXPECT_LT(e.att, 1e-10);
-  EXPECT_LT(e.v, 1e-7);
+  EXPECT_LT(e.v, 2e-7);
   EXPECT_LT(e.r, 1e-4);
 }
 
@@ -274,12 +279,26 @@ TEST(SeedWander, OneHourAtRestAtTheNorthPole) {
   }
 }
 
+TEST(SeedWander, OneHourAtRestAtTheSouthPole) {
+  for (bool exact : {false, true}) {
+    const Errors e = rest<SeedWander>(-M_PI / 2, exact);
+    std::printf("  at the south pole%s: worst %.3e m, %.3e m/s, %.3e rad\n",
+                exact ? " (q_ne exactly on it)" : "", e.r, e.v, e.att);
+    expect_rounding_level(e);
+  }
+}
+
 TEST(SeedWander, OneHourAtRestNearThePoleLikeTheSeed) {
   const double lat = 89.9999 * kDeg;
   const Errors w = rest<SeedWander>(lat, false), s = rest<SeedKernel>(lat, false);
   std::printf("  at 89.9999 deg: wander %.3e m, %.3e m/s, %.3e rad; seed %.3e m, %.3e m/s, %.3e rad\n", w.r,
               w.v, w.att, s.r, s.v, s.att);
   expect_rounding_level(w);
+  // The same hour at 45°, where nothing is near a pole: the wander step's rounding floor there.
+  const Errors w45 = rest<SeedWander>(45 * kDeg, false), s45 = rest<SeedKernel>(45 * kDeg, false);
+  std::printf("  at 45 deg: wander %.3e m, %.3e m/s, %.3e rad; seed %.3e m, %.3e m/s, %.3e rad\n", w45.r,
+              w45.v, w45.att, s45.r, s45.v, s45.att);
+  expect_rounding_level(w45);
 }
 
 // ---- 3. Through the pole. ----
