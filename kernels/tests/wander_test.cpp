@@ -1,8 +1,12 @@
 // seed-wander (kernels/wander.hpp): the seed's solution at mid latitudes to the seed's order, rest at the
 // pole itself, and a pass through the pole, against closed forms.
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <span>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -326,6 +330,52 @@ TEST(SeedWander, PassThroughThePoleIsLikeAMidLatitudePass) {
   EXPECT_NEAR(end.lat, M_PI - pole.lat(4.0), 1e-9);
   EXPECT_NEAR(std::abs(end.lon), M_PI, 1e-9);
   EXPECT_FALSE(s.att < 1e-3);  // the NED kernel does fail there (or is NaN)
+}
+
+// ---- 4. The pole's selects in the batch lanes. ----
+
+TEST(SeedWander, ScalarAndBatchAgreeBitForBitOnAndThroughThePoles) {
+  // Lanes exactly on either pole (q_ne components zero, a wander angle), at 89.9999°, at 45°, and on the pole
+  // pass: the pole masks of every lane are the scalar step's, to the bit, after 400 samples.
+  constexpr std::size_t L = kLanes<Batch>;
+  const double h = 1000.0, dt = 0.01, R_pole = MeridianFlight::R_M(1.0) + h;
+  const MeridianFlight pass{M_PI / 2 - 500.0 / R_pole, 250.0 / R_pole, h};
+  std::array<NavState<double>, L> scalar;
+  for (std::size_t i = 0; i < L; ++i) {
+    const double lat = std::array<double, 4>{M_PI / 2, -M_PI / 2, 89.9999 * kDeg, 45 * kDeg}[i % 4];
+    scalar[i] = NavState<double>::initial(quat_from_euler(Euler<double>{0.1 * i, -0.05 * i, 0.3 * i}),
+                                          Vec3<double>{10.0 * i, -5.0, 0.1}, lat, 0.0, 100.0 * i);
+    const Quat<double> qz{std::cos(0.3 * i), 0.0, 0.0, std::sin(0.3 * i)};
+    scalar[i].q_ne = scalar[i].q_ne * qz;
+    if (i % 4 == 0)
+      scalar[i].q_ne.w = scalar[i].q_ne.z = 0.0;
+    if (i % 4 == 1)
+      scalar[i].q_ne.x = scalar[i].q_ne.y = 0.0;
+  }
+  scalar[L - 1] = pass.initial(dt);
+  NavState<Batch> batch = test::pack(scalar);
+  for (int k = 0; k < 400; ++k) {
+    std::array<Increment<double>, L> lanes;
+    for (std::size_t i = 0; i < L; ++i) {
+      lanes[i] = i == L - 1 ? pass.increment(k * dt, (k + 1) * dt)
+                            : Increment<double>{{1e-4 * i, -2e-4, 3e-4}, {0.01 * i, 0.02, -0.098}, dt};
+      step<SeedWander>(scalar[i], lanes[i]);
+    }
+    const Increment<Batch> in = test::pack(lanes);
+    SeedWander::step<Batch>(batch, std::span<const Increment<Batch>, 1>(&in, 1));
+  }
+  for (std::size_t i = 0; i < L; ++i) {
+    std::vector<double> expect, got;
+    NavState<double> c = scalar[i];
+    c.for_each_field([&](double& v) { expect.push_back(v); });
+    NavState<Batch> b = batch;
+    b.for_each_field([&](Batch& v) { got.push_back(lane_get(v, i)); });
+    for (std::size_t f = 0; f < got.size(); ++f) {
+      EXPECT_TRUE(std::isfinite(got[f])) << "lane " << i << " field " << f;
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(got[f]), std::bit_cast<std::uint64_t>(expect[f]))
+          << "lane " << i << " field " << f << ": " << got[f] << " vs " << expect[f];
+    }
+  }
 }
 
 }  // namespace
