@@ -33,6 +33,7 @@
 #include <utility>
 
 #include "strapbench/attitude/coning.hpp"
+#include "strapbench/attitude/quaternion_attitude.hpp"
 #include "strapbench/attitude/quaternion_update.hpp"
 #include "strapbench/convert/ne_quaternion.hpp"
 #include "strapbench/earth/wgs84.hpp"
@@ -43,6 +44,7 @@
 #include "strapbench/nav/state.hpp"
 #include "strapbench/velocity/navigation_frame.hpp"
 #include "strapbench/velocity/sculling.hpp"
+#include "strapbench/velocity/velocity_algorithm.hpp"
 
 namespace strapbench {
 
@@ -117,6 +119,10 @@ inline Vec3<T> ecef_z_in_w(const Quat<T>& q) {
 
 struct SeedWander {
   static constexpr int kSamples = 1;  ///< raw IMU samples consumed per navigation update
+  /// Its body algorithms as policies, for the catalogue's order check and the validation tables' body-only
+  /// errors (validate/algorithm_errors.hpp): seed-zeta-mid's. The navigation-frame parts run in w (step).
+  using attitude_type = attitude::Quaternion<coning::OnePlusPrevious, rotvec::Exact, Epoch::midpoint>;
+  using velocity_type = velocity::Algorithm<sculling::OnePlusPrevious<>, gravity::ExtrapolatedMid>;
   static constexpr KernelInfo kInfo{
       "seed-wander",
       "seed in the wander-azimuth frame (q_bw, v_w, q_ne, no tan or 1/cos phi): pole-safe",
