@@ -105,7 +105,12 @@ TEST(Census, NoKernelCallsLibmSinOrCos) {
     const auto in = inputs();
     const OpCounts ops = count_step<K>(in[0].state, samples<K>(in[0].inc)).ops;
     EXPECT_EQ(ops.sin + ops.cos + ops.other_math, 0) << K::kInfo.name << ": " << ops.summary();
-    EXPECT_GE(ops.sincos, 1) << K::kInfo.name;  // at least the latitude's
+    // At least the latitude's; seed-wander takes sin φ and its Earth terms from q_ne and calls none.
+    if (K::kInfo.name != "seed-wander") {
+      EXPECT_GE(ops.sincos, 1) << K::kInfo.name;
+    } else {
+      EXPECT_EQ(ops.sincos, 0) << K::kInfo.name;
+    }
   });
 }
 
