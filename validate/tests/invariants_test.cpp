@@ -77,7 +77,7 @@ TEST(Invariants, EveryKernelKeepsItsAttitudeUnitAndOrthonormalOverAMillionSample
     const Vec3<double> d_q{C_ne.m[0][2], C_ne.m[1][2], C_ne.m[2][2]};
     const Vec3<double> d_ll{-std::cos(s.lat) * std::cos(s.lon), -std::cos(s.lat) * std::sin(s.lon),
                             -std::sin(s.lat)};
-    const bool qne = name.find("qne") != std::string::npos;
+    const bool qne = name.find("qne") != std::string::npos || name == "seed-wander";
     const double down_err = qne ? std::sqrt(norm2(cross(d_q, d_ll))) : 0.0;
     std::printf(
         "  %-20s |q|-1 %.1e (%.2f of bound)  |CC'-I| %.1e (%.2f)  q vs C %.1e  |q_ne|-1 %.1e  down %.1e\n",
