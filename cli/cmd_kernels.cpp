@@ -30,9 +30,11 @@ int cmd_kernels(int argc, char** argv, int first) {
   if (!names_only)
     std::printf(
         "max|phi|: rotation per update [rad] up to which the algorithms hold to their declared orders "
-        "(kernels/README.md, Validity); `mechanize` warns past it\n");
+        "(kernels/README.md, Validity); `mechanize` warns past it\n"
+        "pole[m]: distance from the pole axis within which a kernel that keeps NED is not run (`mechanize` "
+        "stops it); 'safe': no tan(lat) or 1/cos(lat) anywhere\n");
   if (!names_only)
-    std::printf("%-24s %2s %6s %8s %7s  %s\n", "name", "N", "coning", "sculling", "max|phi|",
+    std::printf("%-24s %2s %6s %8s %7s %7s  %s\n", "name", "N", "coning", "sculling", "max|phi|", "pole[m]",
                 "description / source");
   for_each_kernel([&]<class K>() {
     const KernelInfo& k = K::kInfo;
@@ -41,8 +43,9 @@ int cmd_kernels(int argc, char** argv, int first) {
       std::printf("%s\n", name.c_str());
       return;
     }
-    std::printf("%-24s %2d %6d %8d %7.2f  %.*s\n%55s%.*s\n", name.c_str(), k.samples, k.coning_order,
-                k.sculling_order, k.max_phi, int(k.description.size()), k.description.data(),
+    const std::string pole = k.pole_distance_m > 0 ? std::to_string(int(k.pole_distance_m)) : "safe";
+    std::printf("%-24s %2d %6d %8d %7.2f %7s  %.*s\n%63s%.*s\n", name.c_str(), k.samples, k.coning_order,
+                k.sculling_order, k.max_phi, pole.c_str(), int(k.description.size()), k.description.data(),
                 "source: ", int(k.source.size()), k.source.data());
   });
   return 0;

@@ -8,6 +8,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "memory.hpp"
+#include "strapbench/earth/wgs84.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
 #include "strapbench/io/large_buffer.hpp"
@@ -52,7 +53,11 @@ constexpr const char* kHelp =
 A warning (once, with the count and the first time) when updates rotate by more than the kernel's max|phi|
 (`strapbench kernels`): its algorithms no longer hold to their declared orders there.
 
-Exit codes: 0 done; 1 the navigation went non-finite (the first epoch named, nothing written); 2 bad input.
+A kernel that keeps NED (every kernel but seed-wander) stops with exit 1 when its track comes within its
+pole distance (`strapbench kernels`, column pole[m]), naming the epoch; nothing is written.
+
+Exit codes: 0 done; 1 the navigation went non-finite or came too close to the pole for the kernel (the first
+epoch named, nothing written); 2 bad input.
 
 Output: one line per navigation epoch, the initial one first: time [s] (kf-gins: GPS week, seconds of
 week [s]), lat, lon [deg], h [m], v_N, v_E, v_D [m/s], roll, pitch, yaw [deg], each the shortest text that
@@ -84,6 +89,37 @@ void warn_beyond_validity(const std::vector<io::ImuRecord>& records,
         "rad (its algorithms' validity, `strapbench kernels`), the first at t = %.17g s, the largest "
         "%.3g rad; the result is computed, its declared error orders do not hold there\n",
         count, used / n, std::string(info.name).c_str(), info.max_phi, records[first + skipped].t, largest);
+}
+
+/// The first epoch of a NED kernel's track within its pole distance (KernelInfo::pole_distance_m), before
+/// any non-finite one; empty when there is none.
+std::string pole_problem(const std::vector<io::NavRecord>& epochs, const KernelInfo& info,
+                         const std::string& source) {
+  if (!(info.pole_distance_m > 0))
+    return {};
+  for (std::size_t k = 0; k < epochs.size(); ++k) {
+    const io::NavRecord& e = epochs[k];
+    const double lat = e.lat_deg * M_PI / 180.0;
+    const double d = (wgs84::radii(lat).R_N + e.h) * std::cos(lat);
+    if (!std::isfinite(d))
+      return {};  // the non-finite check names it
+    if (d < info.pole_distance_m) {
+      char where[512], b[1024];
+      if (k == 0)
+        std::snprintf(where, sizeof where, "at the initial state (t = %.17g s)", e.t);
+      else
+        std::snprintf(where, sizeof where, "at epoch %zu (t = %.17g s, after IMU sample %zu of %s)", k, e.t,
+                      k * std::size_t(info.samples), source.c_str());
+      std::snprintf(
+          b, sizeof b,
+          "%s keeps its attitude and velocity in NED, singular at the pole: %s the vehicle is %.4g m "
+          "from the pole axis (lat %.9g deg), within the kernel's bound of %g m (`strapbench "
+          "kernels`); seed-wander navigates over the pole; nothing written",
+          std::string(info.name).c_str(), where, d, e.lat_deg, info.pole_distance_m);
+      return b;
+    }
+  }
+  return {};
 }
 }  // namespace
 
@@ -176,6 +212,10 @@ int cmd_mechanize(int argc, char** argv, int first) {
     std::fprintf(stderr,
                  "strapbench mechanize: note: the last %zu sample(s) of %s do not fill a %s update; unused\n",
                  samples.size() - used, imu_path.c_str(), kernel.c_str());
+  if (const std::string why = pole_problem(epochs, info, imu_path); !why.empty()) {
+    std::fprintf(stderr, "strapbench mechanize: error: %s\n", why.c_str());
+    return 1;
+  }
   // Checked inputs can still take a kernel where its arithmetic overflows: say where, write nothing.
   if (const std::string why = io::nonfinite_track_problem(epochs, info.samples, imu_path); !why.empty()) {
     std::fprintf(stderr, "strapbench mechanize: error: %s\n", why.c_str());

@@ -27,6 +27,7 @@
 #include "strapbench/validate/grade_tables.hpp"
 #include "strapbench/validate/kernel_table.hpp"
 #include "strapbench/validate/matrix.hpp"
+#include "strapbench/validate/polar_table.hpp"
 #include "strapbench/validate/reference_set.hpp"
 #include "strapbench/validate/report_files.hpp"
 
@@ -186,15 +187,20 @@ int cmd_report(int argc, char** argv, int first) {
   }
   // The sensor-grade tables (issue 15), a section of their own after the report's.
   progress("sensor-grade tables (error-state model per grade on cruise, drive, flight)");
+  const std::string grades = validate::grade_tables_markdown(m);
+  // The polar section (issue 20): its own runs, on the polar references, with the matrix's kernels.
+  const validate::PolarResults polar = validate::run_polar(m.kernels, quick, progress);
+  io::write_file_atomic((out / "polar.csv").string(), validate::polar_csv(polar));
   io::write_file_atomic((out / "report.md").string(),
-                        validate::report_markdown(m, a, ctx) + validate::grade_tables_markdown(m));
-  progress("wrote " + (out / "report.md").string() +
-           ", results.json, runs.csv, orders.csv, closed_forms.csv, sculling_forms.csv, cost.json" +
-           (ctx.plots.empty() ? std::string() : ", " + std::to_string(ctx.plots.size()) + " plots") + " in " +
-           std::to_string(int(m.total_seconds + 0.5)) + " s; unexplained mismatches: " +
-           std::to_string(a.unexplained) + "; non-finite runs (diverged kernels, listed in report.md): " +
-           std::to_string(std::count_if(m.runs.begin(), m.runs.end(),
-                                        [](const validate::RunResult& r) { return !r.nav.finite; })));
+                        validate::report_markdown(m, a, ctx) + grades + validate::polar_markdown(polar));
+  progress(
+      "wrote " + (out / "report.md").string() +
+      ", results.json, runs.csv, orders.csv, closed_forms.csv, sculling_forms.csv, cost.json, polar.csv" +
+      (ctx.plots.empty() ? std::string() : ", " + std::to_string(ctx.plots.size()) + " plots") + " in " +
+      std::to_string(int(m.total_seconds + 0.5)) + " s; unexplained mismatches: " +
+      std::to_string(a.unexplained) + "; non-finite runs (diverged kernels, listed in report.md): " +
+      std::to_string(std::count_if(m.runs.begin(), m.runs.end(),
+                                   [](const validate::RunResult& r) { return !r.nav.finite; })));
   return 0;
 }
 

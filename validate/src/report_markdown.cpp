@@ -56,8 +56,10 @@ std::string report_markdown(const MatrixResults& m, const Analysis& a, const Rep
        ". Every number is also in `results.json` and the CSV files beside this report; the plots are made "
        "from `results.json` by `validate/plot_report.py`.\n\n";
   o += "Errors are kernel output minus an exact reference (reference/README.md), IMU increments free of "
-       "sensor errors: what is left is the algorithms' own error. *att*: angle of the attitude error "
-       "rotation; *vel*: |Δv^n|; max over each run. Algorithm errors (per update, against the exact "
+       "sensor errors: what is left is the algorithms' own error. *att*: angle of the rotation between the "
+       "estimated and true body-to-ECEF attitudes; *vel*: |Δv^e|; *pos*: the ECEF position error (each "
+       "defined at the poles too; validate/README.md); max over each run. Algorithm errors (per update, "
+       "against the exact "
        "body-frame ϕ_k and ∫C f dt) are drifts |Σ error| / run time.\n\n";
 
   // Cases.

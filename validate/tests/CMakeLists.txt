@@ -30,3 +30,4 @@ strapbench_add_test(NAME validate_grade_tables_test SOURCES grade_tables_test.cp
 strapbench_add_test(NAME validate_multi_sample_velocity_test SOURCES multi_sample_velocity_test.cpp
                     LIBS strapbench::validate strapbench::reference LABELS validation)
 strapbench_add_test(NAME validate_compare_test SOURCES compare_test.cpp LIBS strapbench::validate LABELS unit)
+strapbench_add_test(NAME validate_polar_test SOURCES polar_test.cpp LIBS strapbench::validate LABELS validation)

@@ -130,7 +130,8 @@ struct SeedWander {
       4,
       4,
       kSamples,
-      validity::kRotationHalf};
+      validity::kRotationHalf,
+      0.0};  // pole-safe
 
   template <class T>
   static void step(NavState<T>& s, std::span<const Increment<T>, kSamples> in) {
