@@ -103,7 +103,9 @@ std::string pole_problem(const std::vector<io::NavRecord>& epochs, const KernelI
     const double d = (wgs84::radii(lat).R_N + e.h) * std::cos(lat);
     if (!std::isfinite(d))
       return {};  // the non-finite check names it
-    if (d < info.pole_distance_m) {
+    // d < 0: a height below the Earth's centre, a diverged state, not a pole (the non-finite check or the
+    // output's own absurdity says so).
+    if (d >= 0 && d < info.pole_distance_m) {
       char where[512], b[1024];
       if (k == 0)
         std::snprintf(where, sizeof where, "at the initial state (t = %.17g s)", e.t);
