@@ -135,13 +135,13 @@ std::string polar_markdown(const PolarResults& r) {
     const PolarRun* t = find(k, "transpolar");
     if (!t)
       continue;
-    o +=
-        "| " + std::string(table[k].info->name) + " | " +
-        (table[k].info->pole_distance_m > 0 ? "no" : "yes") + " | " + e1(t->pos_before_pole_m) + " | " +
-        triple(t) + " | " + triple(find(k, "cruise-45")) + " | " +
-        (t->finite ? std::string("–")
-                   : g("t = %.2f s, ", t->nonfinite_t) + g("%.3g m from the pole", t->nonfinite_distance_m)) +
-        " |\n";
+    o += "| " + std::string(table[k].info->name) + " | " +
+         (table[k].info->pole_distance_m > 0 ? "no" : "yes") + " | " + e1(t->pos_before_pole_m) + " | " +
+         triple(t) + " | " + triple(find(k, "cruise-45")) + " | " +
+         (t->finite ? std::string("–")
+                    : g("%+.2f s from the crossing, ", t->nonfinite_t - 0.5 * r.transpolar_s) +
+                          g("%.3g m from the pole", t->nonfinite_distance_m)) +
+         " |\n";
   }
   o += "\n**Round the pole** at distance d from its axis, 20 m/s, level, " + g("%g", r.circle_s) +
        " s (`pole-circle`: the NED frame turns about down at v/d, 2 rad/s at 10 m), and **at rest on it** "
