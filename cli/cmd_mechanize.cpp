@@ -8,6 +8,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "memory.hpp"
+#include "pole.hpp"
 #include "strapbench/earth/wgs84.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
@@ -53,8 +54,9 @@ constexpr const char* kHelp =
 A warning (once, with the count and the first time) when updates rotate by more than the kernel's max|phi|
 (`strapbench kernels`): its algorithms no longer hold to their declared orders there.
 
-A kernel that keeps NED (every kernel but seed-wander) stops with exit 1 when its track comes within its
-pole distance (`strapbench kernels`, column pole[m]), naming the epoch; nothing is written.
+A kernel that keeps NED (every kernel but seed-wander) is refused a start within its pole distance
+(`strapbench kernels`, column pole[m]; exit 2) and stops with exit 1 when its track comes within it, naming
+the epoch; nothing is written.
 
 Exit codes: 0 done; 1 the navigation went non-finite or came too close to the pole for the kernel (the first
 epoch named, nothing written); 2 bad input.
@@ -99,25 +101,21 @@ std::string pole_problem(const std::vector<io::NavRecord>& epochs, const KernelI
     return {};
   for (std::size_t k = 0; k < epochs.size(); ++k) {
     const io::NavRecord& e = epochs[k];
-    const double lat = e.lat_deg * M_PI / 180.0;
-    const double d = (wgs84::radii(lat).R_N + e.h) * std::cos(lat);
+    const double d = pole_axis_distance(e);
     if (!std::isfinite(d))
       return {};  // the non-finite check names it
     // d < 0: a height below the Earth's centre, a diverged state, not a pole (the non-finite check or the
     // output's own absurdity says so).
     if (d >= 0 && d < info.pole_distance_m) {
-      char where[512], b[1024];
-      if (k == 0)
-        std::snprintf(where, sizeof where, "at the initial state (t = %.17g s)", e.t);
-      else
-        std::snprintf(where, sizeof where, "at epoch %zu (t = %.17g s, after IMU sample %zu of %s)", k, e.t,
-                      k * std::size_t(info.samples), source.c_str());
+      char b[1024];
       std::snprintf(
           b, sizeof b,
-          "%s keeps its attitude and velocity in NED, singular at the pole: %s the vehicle is %.4g m "
-          "from the pole axis (lat %.9g deg), within the kernel's bound of %g m (`strapbench "
-          "kernels`); seed-wander navigates over the pole; nothing written",
-          std::string(info.name).c_str(), where, d, e.lat_deg, info.pole_distance_m);
+          "%s keeps its attitude and velocity in NED, singular at the pole: at epoch %zu (t = %.17g s, after "
+          "IMU sample %zu of %s) the vehicle is %.4g m from the pole axis (lat %.9g deg), within the "
+          "kernel's bound of %g m (`strapbench kernels`); seed-wander navigates over the pole; nothing "
+          "written",
+          std::string(info.name).c_str(), k, e.t, k * std::size_t(info.samples), source.c_str(), d, e.lat_deg,
+          info.pole_distance_m);
       return b;
     }
   }
@@ -163,6 +161,7 @@ int cmd_mechanize(int argc, char** argv, int first) {
   const io::NavRecord init = init_text ? io::parse_nav_record(*init_text, "--init")
                                        : io::read_first_nav_record(*init_file, clock, init_format);
   io::check_plausible(init, init_text ? "--init" : *init_file + ":1", bounds);
+  check_start_off_pole(init, info, init_text ? "--init" : *init_file + ":1");
   if (out_format == io::FileFormat::kf_gins)  // later epochs only go forward from it
     clock.to_gps(init.t, "--format kf-gins: the initial state");
   io::ImuReadOptions read;

@@ -16,6 +16,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "memory.hpp"
+#include "pole.hpp"
 #include "strapbench/batch/vehicle_batch.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
@@ -67,6 +68,9 @@ Output without --out or --out-file: the final state of every vehicle, one line e
 (navigation file columns). Vehicles whose state became NaN or infinite are listed on standard error with
 the first one's epoch (the end of the block where it was found) and field (exit code 1); the others are
 unaffected by them. Their --out files are not written; nor is an --out-file that would hold them.
+A kernel that keeps NED (every kernel but seed-wander) is refused (exit 2) a vehicle that starts within its
+pole distance (`strapbench kernels`, column pole[m]); tracks that reach the pole later are not checked here
+(mechanize checks every epoch).
 
 Under an MPI launcher (`mpirun -np R strapbench propagate ...`, build with STRAPBENCH_MPI) the ranks share
 the vehicles in whole blocks of --vehicle-block; each rank reads the shared IMU file or its own vehicles'
@@ -471,14 +475,18 @@ int cmd_propagate(int argc, char** argv, int first) {
                           : double(count_lines(expand(*imu_each, mine.first))) * double(mine.size()));
       const io::NavRecord init = io::parse_nav_record(*init_text, "--init");
       io::check_plausible(init, "--init");
+      check_start_off_pole(init, *find_kernel_info(kernel), "--init");
       inits.assign(mine.size(), init);
       t0 = init.t;
     } else {
       std::vector<io::NavRecord> all = io::read_nav_file(*init_file, clock, init_format);
       if (all.empty())
         throw io::InputError(io::where(*init_file, 0, "no initial state in the file"));
-      for (std::size_t i = 0; i < all.size(); ++i)
-        io::check_plausible(all[i], io::where(*init_file, 0, "vehicle " + std::to_string(i)));
+      for (std::size_t i = 0; i < all.size(); ++i) {
+        const std::string where = io::where(*init_file, 0, "vehicle " + std::to_string(i));
+        io::check_plausible(all[i], where);
+        check_start_off_pole(all[i], *find_kernel_info(kernel), where);
+      }
       n_total = all.size();
       t0 = all[0].t;
       mine = parallel::owned(n_total, vehicle_block, parallel::rank(), parallel::size());

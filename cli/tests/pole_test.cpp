@@ -57,21 +57,32 @@ TEST_F(Cli, MechanizeStopsANedKernelNearThePoleAndTheWanderKernelFliesOverIt) {
   EXPECT_NEAR(std::abs(tru[2]), 180.0, 1e-9);
 }
 
-TEST_F(Cli, MechanizeRefusesANedKernelStartingAtThePole) {
+TEST_F(Cli, MechanizeAndPropagateRefuseANedKernelStartingAtThePole) {
   ASSERT_EQ(run("reference pole-rest --rate 100 --duration 2 --out " + path("ref")).code, 0);
-  const std::string args = "--imu " + path("ref/imu.txt") + " --init-file " + path("ref/truth.txt");
-  const Result r = run("mechanize " + args + " --kernel quat4");
-  EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_TRUE(has(r.err,
-                  "quat4 keeps its attitude and velocity in NED, singular at the pole: at the initial state "
-                  "(t = 0 s)"))
-      << r.err;
+  const std::string imu = path("ref/imu.txt"), truth = path("ref/truth.txt");
+  const Result r = run("mechanize --imu " + imu + " --init-file " + truth + " --kernel quat4");
+  EXPECT_EQ(r.code, 2) << r.err;
   // (R_N + h) cos φ with φ = π/2 rounded to double: cos gives 6.1e-17.
-  EXPECT_TRUE(has(r.err, "the vehicle is 3.919e-10 m from the pole axis (lat 90 deg)")) << r.err;
+  EXPECT_TRUE(
+      has(r.err, truth + ":1: 3.919e-10 m from the pole axis (lat 90 deg), within quat4's bound of 1000 m"))
+      << r.err;
   EXPECT_TRUE(r.out.empty());
-  const Result w = run("mechanize " + args + " --kernel seed-wander");
+  const Result w = run("mechanize --imu " + imu + " --init-file " + truth + " --kernel seed-wander");
   EXPECT_EQ(w.code, 0) << w.err;
   EXPECT_FALSE(has(w.out, "nan"));
+
+  // propagate: --init for every vehicle, and a per-vehicle --init-file whose second line is 500 m from it.
+  const Result p = run("propagate --imu " + imu + " --init 0,90,0,0,0,0,0,0,0,0 --n 4 --kernel seed");
+  EXPECT_EQ(p.code, 2) << p.err;
+  EXPECT_TRUE(
+      has(p.err, "--init: 3.919e-10 m from the pole axis (lat 90 deg), within seed's bound of 1000 m"))
+      << p.err;
+  const std::string inits = write("inits.txt", "0 89 0 0 0 0 0 0 0 0\n0 89.9955 0 0 0 0 0 0 0 0\n");
+  const Result q = run("propagate --imu " + imu + " --init-file " + inits + " --kernel seed");
+  EXPECT_EQ(q.code, 2) << q.err;
+  // R_N at the pole a²/b = 6399593.6 m times cos(89.9955°) = 7.854e-5: 502.6 m.
+  EXPECT_TRUE(has(q.err, "vehicle 1: 502.6 m from the pole axis")) << q.err;
+  EXPECT_EQ(run("propagate --imu " + imu + " --init-file " + inits + " --kernel seed-wander").code, 0);
 }
 
 TEST_F(Cli, KernelsSaysWhichKernelsArePoleSafe) {
