@@ -29,12 +29,15 @@ Vec3<double> ecef_velocity(double lat, double lon, const Vec3<double>& v_n) {
           c * v_n.x - s * v_n.z};
 }
 
-/// Rotation vector of a unit quaternion, the shorter way round; atan2 keeps small angles accurate.
+/// Rotation vector of a unit quaternion, the shorter way round; atan2 keeps small angles accurate. A
+/// non-finite quaternion gives a non-finite vector (never a zero error).
 Vec3<double> rotvec(const Quat<double>& q) {
   const double sgn = q.w < 0 ? -1.0 : 1.0;
   const Vec3<double> u = sgn * q.vec();
   const double s = std::sqrt(norm2(u));
-  return s > 0 ? (2.0 * std::atan2(s, sgn * q.w) / s) * u : Vec3<double>::zero();
+  if (s == 0)
+    return Vec3<double>::zero();
+  return (2.0 * std::atan2(s, sgn * q.w) / s) * u;
 }
 }  // namespace
 

@@ -2,6 +2,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -132,6 +133,17 @@ TEST(NavError, HeadingIsTheDownComponentOfTheAttitudeError) {
   NavState<double> tilt = io::to_state(t);
   tilt.q_bn = quat_from_rotvec(Vec3<double>{0.0, 4e-6, 0.0}) * tilt.q_bn;
   EXPECT_LT(nav_error(t, tilt).heading_rad, 1e-15);
+}
+
+// A diverged attitude alone (position and velocity still finite) must not read as a zero attitude error.
+TEST(NavError, ANonFiniteAttitudeIsANonFiniteError) {
+  NavState<double> s = io::to_state(truth());
+  s.q_bn = Quat<double>{std::nan(""), 0.0, 0.0, 0.0};
+  const NavErrors e = nav_error(truth(), s);
+  EXPECT_FALSE(std::isfinite(e.att_rad));
+  EXPECT_FALSE(std::isfinite(e.heading_rad));
+  s.q_bn.w = 0.0, s.q_bn.x = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(std::isfinite(nav_error(truth(), s).att_rad));
 }
 
 TEST(NavError, AbsorbKeepsTheWorstOfEach) {
