@@ -9,7 +9,6 @@
 #include "commands.hpp"
 #include "memory.hpp"
 #include "pole.hpp"
-#include "strapbench/earth/wgs84.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
 #include "strapbench/io/large_buffer.hpp"
@@ -91,35 +90,6 @@ void warn_beyond_validity(const std::vector<io::ImuRecord>& records,
         "rad (its algorithms' validity, `strapbench kernels`), the first at t = %.17g s, the largest "
         "%.3g rad; the result is computed, its declared error orders do not hold there\n",
         count, used / n, std::string(info.name).c_str(), info.max_phi, records[first + skipped].t, largest);
-}
-
-/// The first epoch of a NED kernel's track within its pole distance (KernelInfo::pole_distance_m), before
-/// any non-finite one; empty when there is none.
-std::string pole_problem(const std::vector<io::NavRecord>& epochs, const KernelInfo& info,
-                         const std::string& source) {
-  if (!(info.pole_distance_m > 0))
-    return {};
-  for (std::size_t k = 0; k < epochs.size(); ++k) {
-    const io::NavRecord& e = epochs[k];
-    const double d = pole_axis_distance(e);
-    if (!std::isfinite(d))
-      return {};  // the non-finite check names it
-    // d < 0: a height below the Earth's centre, a diverged state, not a pole (the non-finite check or the
-    // output's own absurdity says so).
-    if (d >= 0 && d < info.pole_distance_m) {
-      char b[1024];
-      std::snprintf(
-          b, sizeof b,
-          "%s keeps its attitude and velocity in NED, singular at the pole: at epoch %zu (t = %.17g s, after "
-          "IMU sample %zu of %s) the vehicle is %.4g m from the pole axis (lat %.9g deg), within the "
-          "kernel's bound of %g m (`strapbench kernels`); seed-wander navigates over the pole; nothing "
-          "written",
-          std::string(info.name).c_str(), k, e.t, k * std::size_t(info.samples), source.c_str(), d, e.lat_deg,
-          info.pole_distance_m);
-      return b;
-    }
-  }
-  return {};
 }
 }  // namespace
 
@@ -213,7 +183,7 @@ int cmd_mechanize(int argc, char** argv, int first) {
     std::fprintf(stderr,
                  "strapbench mechanize: note: the last %zu sample(s) of %s do not fill a %s update; unused\n",
                  samples.size() - used, imu_path.c_str(), kernel.c_str());
-  if (const std::string why = pole_problem(epochs, info, imu_path); !why.empty()) {
+  if (const std::string why = pole_track_problem(epochs, info, imu_path); !why.empty()) {
     std::fprintf(stderr, "strapbench mechanize: error: %s\n", why.c_str());
     return 1;
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "strapbench/earth/wgs84.hpp"
 #include "strapbench/io/error.hpp"
@@ -20,10 +21,16 @@ inline double pole_axis_distance(const io::NavRecord& r) {
   return (wgs84::radii(lat).R_N + r.h) * std::cos(lat);
 }
 
+/// Whether a record lies within a NED kernel's pole distance. A negative distance is a height below the
+/// Earth's centre (a diverged state, not a pole: the non-finite check or the output's absurdity says so).
+inline bool within_pole_bound(const io::NavRecord& r, const KernelInfo& info) {
+  const double d = pole_axis_distance(r);
+  return info.pole_distance_m > 0 && d >= 0 && d < info.pole_distance_m;
+}
+
 /// Throws io::InputError naming `where` when a NED kernel would start within its pole distance.
 inline void check_start_off_pole(const io::NavRecord& r, const KernelInfo& info, const std::string& where) {
-  const double d = pole_axis_distance(r);
-  if (!(info.pole_distance_m > 0 && d >= 0 && d < info.pole_distance_m))
+  if (!within_pole_bound(r, info))
     return;
   char b[512];
   std::snprintf(
@@ -31,8 +38,34 @@ inline void check_start_off_pole(const io::NavRecord& r, const KernelInfo& info,
       "%s: %.4g m from the pole axis (lat %.9g deg), within %s's bound of %g m: it keeps its attitude "
       "and velocity in NED, singular at the pole (`strapbench kernels`, pole[m]); seed-wander "
       "navigates there",
-      where.c_str(), d, r.lat_deg, std::string(info.name).c_str(), info.pole_distance_m);
+      where.c_str(), pole_axis_distance(r), r.lat_deg, std::string(info.name).c_str(), info.pole_distance_m);
   throw io::InputError(b);
+}
+
+/// The first epoch of a NED kernel's track within its pole distance, before any non-finite one (the
+/// non-finite check names that); empty when there is none. `source` names the IMU file.
+inline std::string pole_track_problem(const std::vector<io::NavRecord>& epochs, const KernelInfo& info,
+                                      const std::string& source) {
+  if (!(info.pole_distance_m > 0))
+    return {};  // pole-safe: nothing to look for
+  for (std::size_t k = 0; k < epochs.size(); ++k) {
+    const io::NavRecord& e = epochs[k];
+    if (!std::isfinite(pole_axis_distance(e)))
+      return {};
+    if (within_pole_bound(e, info)) {
+      char b[1024];
+      std::snprintf(
+          b, sizeof b,
+          "%s keeps its attitude and velocity in NED, singular at the pole: at epoch %zu (t = %.17g s, after "
+          "IMU sample %zu of %s) the vehicle is %.4g m from the pole axis (lat %.9g deg), within the "
+          "kernel's bound of %g m (`strapbench kernels`); seed-wander navigates over the pole; nothing "
+          "written",
+          std::string(info.name).c_str(), k, e.t, k * std::size_t(info.samples), source.c_str(),
+          pole_axis_distance(e), e.lat_deg, info.pole_distance_m);
+      return b;
+    }
+  }
+  return {};
 }
 
 }  // namespace strapbench::cli

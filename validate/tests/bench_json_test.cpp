@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "kernel_index.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/validate/bench_json.hpp"
 #include "strapbench/validate/kernel_table.hpp"
@@ -12,14 +13,7 @@
 namespace strapbench::validate {
 namespace {
 
-int kernel_index(const std::string& name) {
-  const auto& t = kernel_table();
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i].info->name == name)
-      return int(i);
-  ADD_FAILURE() << name;
-  return 0;
-}
+using test::kernel_index;
 
 // One benchmark entry as Google Benchmark 1.7 writes it (counters as top-level fields).
 std::string entry(const std::string& name, double ns, const std::string& type = "iteration",

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "kernel_index.hpp"
 #include "strapbench/validate/analysis.hpp"
 #include "strapbench/validate/kernel_table.hpp"
 #include "strapbench/validate/matrix.hpp"
@@ -22,14 +23,7 @@
 namespace strapbench::validate {
 namespace {
 
-int kernel_index(const std::string& name) {
-  const auto& t = kernel_table();
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i].info->name == name)
-      return int(i);
-  ADD_FAILURE() << name;
-  return -1;
-}
+using test::kernel_index;
 
 MatrixSpec small_spec() {
   MatrixSpec s = matrix_spec("quick");

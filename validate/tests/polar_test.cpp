@@ -7,20 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include "kernel_index.hpp"
 #include "strapbench/validate/kernel_table.hpp"
 #include "strapbench/validate/polar_table.hpp"
 
 namespace strapbench::validate {
 namespace {
 
-int kernel_index(const std::string& name) {
-  const auto& t = kernel_table();
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i].info->name == name)
-      return int(i);
-  ADD_FAILURE() << name;
-  return 0;
-}
+using test::kernel_index;
 
 const PolarRun& run(const PolarResults& r, const std::string& kernel, const std::string& id) {
   for (const PolarRun& x : r.runs)
