@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "strapbench/lane/quat.hpp"
+#include "strapbench/nav/extrapolate.hpp"
 
 namespace strapbench {
 namespace {
@@ -71,6 +72,43 @@ TEST(Quat, RotvecMatchesDcmAndRotate) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(R(r, c), C(r, c), 1e-15);
+}
+
+TEST(Quat, RenormalizedFollowsTheNewtonStepsClosedForm) {
+  // q (3 − n²)/2 maps n² = 1 + ε to 1 − ¾ε² + ¼ε³ exactly (in exact arithmetic): checked for ε from
+  // rounding size to 1e-2, the direction kept, and three steps from ε = 1e-2 reach unit norm to rounding.
+  const Quat<double> dir = quat_from_rotvec(Vec3<double>{0.3, -0.2, 0.9});
+  for (double eps : {2.2e-16, 1e-12, 1e-8, 1e-4, 1e-2, -1e-2}) {
+    const double scale = std::sqrt(1.0 + eps);
+    const Quat<double> q{dir.w * scale, dir.x * scale, dir.y * scale, dir.z * scale};
+    const Quat<double> r = renormalized(q);
+    const long double e = (long double)norm2(q) - 1.0L;
+    const double expected = double(1.0L - 0.75L * e * e + 0.25L * e * e * e);
+    EXPECT_NEAR(norm2(r), expected, 4e-16) << eps;
+    EXPECT_NEAR(r.x / r.w, dir.x / dir.w, 4e-16 * std::abs(dir.x / dir.w)) << eps;
+  }
+  Quat<double> q{dir.w * 1.005, dir.x * 1.005, dir.y * 1.005, dir.z * 1.005};  // n² − 1 ≈ 1e-2
+  for (int i = 0; i < 3; ++i)
+    q = renormalized(q);
+  EXPECT_NEAR(norm2(q), 1.0, 4.4e-16);
+}
+
+TEST(Extrapolate, HalfIntervalRatioIsTheQuotientBitForBit) {
+  // The uniform fast path (equal intervals in every lane) returns what the division gives, and a pack with
+  // one unequal lane takes the division for all: each lane equals the scalar quotient.
+  for (double dt : {0.01, 0.005, 1.0 / 3.0, 0.0025, 1e-6})
+    EXPECT_EQ(half_interval_ratio(dt, dt), 0.5 * dt / dt) << dt;
+  EXPECT_EQ(half_interval_ratio(0.01, 0.02), 0.5 * 0.01 / 0.02);
+  alignas(64) double dt[kLanes<Batch>], dt_prev[kLanes<Batch>], out[kLanes<Batch>];
+  for (std::size_t i = 0; i < kLanes<Batch>; ++i)
+    dt[i] = dt_prev[i] = 0.01 * double(i + 1) / 3.0;
+  for (int unequal = -1; unequal < int(kLanes<Batch>); ++unequal) {
+    if (unequal >= 0)
+      dt_prev[unequal] = 0.7 * dt[unequal];
+    half_interval_ratio(Batch::load_aligned(dt), Batch::load_aligned(dt_prev)).store_aligned(out);
+    for (std::size_t i = 0; i < kLanes<Batch>; ++i)
+      EXPECT_EQ(out[i], 0.5 * dt[i] / dt_prev[i]) << unequal << " " << i;
+  }
 }
 
 }  // namespace

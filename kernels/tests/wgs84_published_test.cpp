@@ -75,6 +75,40 @@ TEST(Wgs84Published, RadiiOfCurvatureAtTheEquatorThePoleAndBetween) {
   }
 }
 
+TEST(Wgs84Published, KernelsSeriesRadiiAndReciprocalsMatchThe50DigitValues) {
+  // local_earth's radii come from the binomial series for 1/w (no square root), and its 1/(R_M + h) and
+  // 1/((R_N + h) cos φ) from one shared division: both held to the same 50-digit values as the closed form
+  // (the reciprocals to 8 ulp: the printed radii carry 1e-9 m, 1.6e-16 relative, and cos φ one rounding).
+  struct Row {
+    double lat_deg, R_N, R_M;
+  };
+  for (const Row& r :
+       {Row{0.0, 6378137.0, 6335439.32729282}, Row{15.0, 6379567.582029024, 6339703.299043838},
+        Row{30.0, 6383480.917690109, 6351377.103715514}, Row{45.0, 6388838.290121148, 6367381.815619549},
+        Row{60.0, 6394209.173847894, 6383453.857229077}, Row{75.0, 6398149.532267078, 6395262.322806857},
+        Row{90.0, 6399593.625758493, 6399593.625758493}}) {
+    const double lat = r.lat_deg * kDeg;
+    const LocalEarth<double> e = local_earth(lat, 0.0, Vec3<double>::zero());
+    char name[64];
+    std::snprintf(name, sizeof name, "series R_N(%g) [m]", r.lat_deg);
+    expect_published(name, e.radii.R_N, r.R_N, 2e-8);
+    std::snprintf(name, sizeof name, "series R_M(%g) [m]", r.lat_deg);
+    expect_published(name, e.radii.R_M, r.R_M, 2e-8);
+    EXPECT_NEAR(e.inv_b * r.R_M, 1.0, 8 * 1.1e-16) << r.lat_deg;
+    if (r.lat_deg < 90.0)  // cos 90° is 6e-17 in double: 1/((R_N + h) cos φ) is then ~2.6e9 and means nothing
+      EXPECT_NEAR(e.inv_ac * r.R_N * std::cos(lat), 1.0, 8 * 1.1e-16) << r.lat_deg;
+  }
+  // The series itself against (1 − e² s²)^{−1/2} in long double over the whole range of sin φ.
+  double worst = 0.0;
+  for (int i = 0; i <= 1000; ++i) {
+    const double s = -1.0 + 2.0 * i / 1000.0;
+    const long double exact = 1.0L / std::sqrt(1.0L - (long double)wgs84::kE2 * s * s);
+    worst = std::max(worst, double(std::abs(wgs84::inv_w_from_sin(s) - exact) / exact));
+  }
+  std::printf("  series 1/w: worst relative error %.2e over sin(lat) in [-1, 1]\n", worst);
+  EXPECT_LT(worst, 2.3e-16);
+}
+
 TEST(Wgs84Published, EarthRateInNedIsOmegaCosAndMinusOmegaSin) {
   // ω_ie^n = (ω cos φ, 0, −ω sin φ) with TR8350.2's ω; at 45° both components are ω/√2.
   const double s = std::sin(45 * kDeg), c = std::cos(45 * kDeg);

@@ -89,6 +89,9 @@ class Counted {
     ++g_ops.sincos;
     return sin_cos_reduced(a);
   }
+  // The extrapolation ratio's general path, its division included (nav/extrapolate.hpp skips it by a
+  // uniform branch when the intervals are equal): the census counts what a step may cost, as for sin_cos.
+  friend Counted half_interval_ratio(Counted dt, Counted dt_prev) { return Counted(0.5) * dt / dt_prev; }
   friend Counted atan2(Counted y, Counted x) { return ++g_ops.atan2, Counted(std::atan2(y.v, x.v)); }
   // The kernels' own atan2 (lane/atan2.hpp), counted like sin_cos: its arithmetic in the flops.
   friend Counted lane_atan2(Counted y, Counted x) {

@@ -103,7 +103,7 @@ struct ChebyshevPicard {
     static_assert(N == std::size_t(M), "the update must carry exactly M samples");
     const auto w = picard::nodal_fit<M, K, T>([&](int i) { return in[i].dtheta; });
     const Quat<T> q_b = picard::body_attitude<M, K, I>(w)[K - 1];
-    s.q_bn = normalized(quat_from_small_rotvec_series(-zeta) * (s.q_bn * q_b));  // |ζ| ≪ 1 rad
+    s.q_bn = renormalized(quat_from_small_rotvec_series(-zeta) * (s.q_bn * q_b));  // |ζ| ≪ 1 rad
   }
 };
 

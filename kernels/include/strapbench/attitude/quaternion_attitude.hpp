@@ -29,7 +29,7 @@ struct Quaternion {
     const Vec3<T> phi = Coning::rotation_vector(s, in);
     const Quat<T> q_b = Q::quat(phi);                          // q_{b(k)}^{b(k−1)}
     const Quat<T> q_n = quat_from_small_rotvec_series(-zeta);  // q_{n(k−1)}^{n(k)}
-    s.q_bn = normalized(q_n * (s.q_bn * q_b));
+    s.q_bn = renormalized(q_n * (s.q_bn * q_b));
   }
 };
 

@@ -69,7 +69,7 @@ struct PolynomialTaylor {
     static_assert(K == std::size_t(N), "the update must carry exactly N samples");
     const auto c = polyfit::fit<N, T>([&](int i) { return in[i].dtheta; });
     const Quat<T> q_b = taylor_body_quat<N, M>(c);
-    s.q_bn = normalized(quat_from_small_rotvec_series(-zeta) * (s.q_bn * q_b));  // |ζ| ≪ 1 rad
+    s.q_bn = renormalized(quat_from_small_rotvec_series(-zeta) * (s.q_bn * q_b));  // |ζ| ≪ 1 rad
   }
 };
 

@@ -39,8 +39,9 @@ inline Euler<T> euler_from_quat(const Quat<T>& q_bn) {
 }
 
 /// Shepperd's method (J. Guidance Control 1(3), 1978): of the four algebraically equal forms, take the one
-/// with the largest divisor. All four are computed and selected per lane, so the lanes never branch. Returns
-/// the quaternion with w ≥ 0 whenever w is the best-conditioned component.
+/// with the largest divisor. The pivot's inputs are selected per lane first and one form is evaluated (one
+/// square root and one division, not four of each), so the lanes never branch. Returns the quaternion with
+/// w ≥ 0 whenever w is the best-conditioned component.
 template <class T>
 inline Quat<T> quat_from_dcm(const Mat3<T>& C) {
   using std::sqrt;
@@ -56,18 +57,20 @@ inline Quat<T> quat_from_dcm(const Mat3<T>& C) {
     const T inv = T(1.0) / u2;
     return Quat<T>{T(0.5) * u2 * T(0.5), a * inv, b * inv, c * inv};
   };
-  // Each candidate lists (pivot, then the three others), then is reordered into (w, x, y, z).
-  const Quat<T> qw = form(d0, s21, s02, s10);  // (w; x, y, z)
-  const Quat<T> px = form(d1, s21, a01, a02);  // (x; w, y, z)
-  const Quat<T> py = form(d2, s02, a01, a12);  // (y; w, x, z)
-  const Quat<T> pz = form(d3, s10, a02, a12);  // (z; w, x, y)
-  const Quat<T> qx{px.x, px.w, px.y, px.z}, qy{py.x, py.y, py.w, py.z}, qz{pz.x, pz.y, pz.z, pz.w};
   // & rather than &&: every comparison made on every input (a bool && would skip some, data-dependent).
   using Mask = decltype(d0 >= d1);
   const Mask w_best = Mask((d0 >= d1) & (d0 >= d2) & (d0 >= d3));
   const Mask x_best = Mask((d1 >= d2) & (d1 >= d3));
   const Mask y_best = d2 >= d3;
-  return select(w_best, qw, select(x_best, qx, select(y_best, qy, qz)));
+  const auto pick = [&](const T& w, const T& x, const T& y, const T& z) {
+    return select(w_best, w, select(x_best, x, select(y_best, y, z)));
+  };
+  // Each candidate lists (pivot, then the three others): w (x, y, z), x (w, y, z), y (w, x, z), z (w, x, y).
+  const Quat<T> p = form(pick(d0, d1, d2, d3), pick(s21, s21, s02, s10), pick(s02, a01, a01, a02),
+                         pick(s10, a02, a12, a12));
+  // Reordered into (w, x, y, z) by where the pivot sits.
+  return {pick(p.w, p.x, p.x, p.x), pick(p.x, p.w, p.y, p.y), pick(p.y, p.y, p.w, p.z),
+          pick(p.z, p.z, p.z, p.w)};
 }
 
 }  // namespace strapbench

@@ -4,7 +4,9 @@
 // automatic-differentiation scalars (the reference generator differentiates trajectories through it).
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 
 #include "strapbench/earth/gravity_model.hpp"
 #include "strapbench/lane/vec3.hpp"
@@ -73,6 +75,36 @@ inline Radii<T> radii_from_sin(const T& sin_lat) {
   const T R_N = T(kA) * inv_w;
   return {R_N * T(1.0 - kE2) * (inv_w * inv_w), R_N};
 }
+
+/// 1/w = (1 − e² sin²φ)^{−1/2} as its binomial series in s = sin²φ, Σ_{n≤7} α_n (e² s)ⁿ with
+/// α_n = C(2n, n)/4ⁿ: the first dropped term, α_8 e¹⁶ ≈ 7.9e-19, lies below double rounding, so the series
+/// gives 1/w to rounding with seven fused multiply-adds and no square root or division (the kernels' form;
+/// radii_from_sin above keeps the closed form for the reference generator's long double and jets).
+inline constexpr std::array<double, 8> kInvWSeries = [] {
+  std::array<double, 8> c{};
+  double alpha = 1.0;  // α_n (e²)ⁿ
+  for (int n = 0; n < 8; ++n) {
+    c[std::size_t(n)] = alpha;
+    alpha = alpha * (2.0 * n + 1.0) / (2.0 * n + 2.0) * kE2;
+  }
+  return c;
+}();
+template <class T>
+inline T inv_w_from_sin(const T& sin_lat) {
+  const T s2 = sin_lat * sin_lat;
+  T p = T(kInvWSeries[7]);
+  STRAPBENCH_UNROLL(7)
+  for (int n = 6; n >= 0; --n)
+    p = mul_add(p, s2, T(kInvWSeries[std::size_t(n)]));
+  return p;
+}
+/// The radii from 1/w (R_N = a/w, R_M = R_N (1 − e²)/w²), the same expressions radii_from_sin uses.
+template <class T>
+inline Radii<T> radii_from_inv_w(const T& inv_w) {
+  const T R_N = T(kA) * inv_w;
+  return {R_N * T(1.0 - kE2) * (inv_w * inv_w), R_N};
+}
+
 template <class T>
 inline Radii<T> radii(const T& lat) {
   using std::sin;

@@ -65,8 +65,7 @@ struct FunctionalIteration {
   template <class T>
   static EarthPoint<T> earth_point(const T& lat, const T& h, const Vec3<T>& v_n) {
     const LocalEarth<T> e = local_earth(lat, h, v_n);
-    return {e.w_ie_n, e.w_en_n, e.gravity, T(1.0) / (e.radii.R_M + h),
-            T(1.0) / ((e.radii.R_N + h) * e.cos_lat)};
+    return {e.w_ie_n, e.w_en_n, e.gravity, e.inv_b, e.inv_ac};
   }
 
   template <class T>
@@ -144,7 +143,7 @@ struct FunctionalIteration {
 
     // 5. The state at t_k, then the history for the next update.
     const Quat<T> q_n = quat_from_small_rotvec_series(-zeta[K - 1]);  // q_{n(k−1)}^{n(k)}, |ζ| ≪ 1 rad
-    s.q_bn = normalized(q_n * (s.q_bn * q_b[K - 1]));
+    s.q_bn = renormalized(q_n * (s.q_bn * q_b[K - 1]));
     s.dtheta_prev = in[M - 1].dtheta;
     s.dvel_prev = in[M - 1].dvel;
     s.v_n_prev = s.v_n;

@@ -39,7 +39,7 @@ struct SeedKernel {
 
     // Earth terms at t_{k−1} (attitude's ζ, as in the notes) and at the extrapolated t_{k−1/2}.
     const LocalEarth<T> e_prev = local_earth(s.lat, s.h, s.v_n);
-    const T ratio = T(0.5) * dt / s.dt_prev;
+    const T ratio = half_interval_ratio(dt, s.dt_prev);
     const T lat_mid = extrapolate_mid(s.lat_prev, s.lat, ratio);
     const T h_mid = extrapolate_mid(s.h_prev, s.h, ratio);
     const Vec3<T> v_mid = extrapolate_mid(s.v_n_prev, s.v_n, ratio);

@@ -104,7 +104,7 @@ inline Vec3<T> transport_rate(const Vec3<T>& z, const wgs84::Radii<T>& r, const 
 template <class T>
 inline Earth<T> earth(const Vec3<T>& z, const T& h, const Vec3<T>& v_w) {
   const T sin_lat = -z.z;
-  const wgs84::Radii<T> r = wgs84::radii_from_sin(sin_lat);
+  const wgs84::Radii<T> r = wgs84::radii_from_inv_w(wgs84::inv_w_from_sin(sin_lat));
   return {T(wgs84::kOmegaE) * z, transport_rate(z, r, h, v_w), wgs84::gravity_from_sin(sin_lat, h), r};
 }
 
@@ -147,8 +147,9 @@ struct SeedWander {
 
     // Earth terms at the extrapolated t_{k−1/2}; ρ at t_{k−1} only to carry z^w there.
     const Vec3<T> z0 = wander::ecef_z_in_w(s.q_ne);
-    const Vec3<T> rho_prev = wander::transport_rate(z0, wgs84::radii_from_sin(-z0.z), s.h, v_w);
-    const T ratio = T(0.5) * dt / s.dt_prev;
+    const Vec3<T> rho_prev =
+        wander::transport_rate(z0, wgs84::radii_from_inv_w(wgs84::inv_w_from_sin(-z0.z)), s.h, v_w);
+    const T ratio = half_interval_ratio(dt, s.dt_prev);
     const T h_mid = extrapolate_mid(s.h_prev, s.h, ratio);
     const Vec3<T> v_mid = extrapolate_mid(s.v_n_prev, v_w, ratio);
     const Vec3<T> z_mid = mul_add(T(-0.5) * dt, cross(rho_prev, z0), z0);
@@ -169,7 +170,7 @@ struct SeedWander {
     const T h_new = neg_mul_add(v_bar.z, dt, s.h);
     const T h_bar = T(0.5) * (h_new + s.h);
     const Vec3<T> xi = wander::transport_rate(z_mid, e_mid.radii, h_bar, v_bar) * dt;
-    const Quat<T> q_ne_new = normalized(s.q_ne * quat_from_small_rotvec_series(xi));
+    const Quat<T> q_ne_new = renormalized(s.q_ne * quat_from_small_rotvec_series(xi));
 
     // Out: the NED view with the α of q_ne at t_k.
     const NePosition<T> p1 = wander::view_from_quat_ne(q_ne_new);

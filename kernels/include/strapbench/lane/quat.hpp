@@ -41,6 +41,15 @@ inline Quat<T> normalized(const Quat<T>& q) {
   const T inv = T(1.0) / sqrt(norm2(q));
   return {q.w * inv, q.x * inv, q.y * inv, q.z * inv};
 }
+/// Rescale a quaternion that is unit to within rounding (a product of unit quaternions: every attitude and
+/// q_ne update) by one Newton step for 1/√n² from 1, q (3 − n²)/2: no square root or division. With
+/// n² = 1 + ε the result's norm² is 1 − ¾ε² + O(ε³) (ε ~ 1e-16 here: unit to rounding, as normalized's);
+/// a larger ε shrinks quadratically over the following updates (|ε| = 1e-2 reaches rounding in three).
+template <class T>
+inline Quat<T> renormalized(const Quat<T>& q) {
+  const T y = neg_mul_add(T(0.5), norm2(q), T(1.5));
+  return {q.w * y, q.x * y, q.y * y, q.z * y};
+}
 /// Quaternion of a rotation vector ϕ (exact: cos(|ϕ|/2), sin(|ϕ|/2) ϕ/|ϕ|), series near zero.
 template <class T>
 inline Quat<T> quat_from_rotvec(const Vec3<T>& phi) {

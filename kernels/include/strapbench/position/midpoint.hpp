@@ -19,16 +19,14 @@ struct Geodetic {
 template <class T>
 inline Geodetic<T> midpoint(const Geodetic<T>& p, const Vec3<T>& v_prev, const Vec3<T>& v_new, const T& dt,
                             const T& R_M_mid) {
-  using std::sqrt;
   const Vec3<T> v_bar = T(0.5) * (v_prev + v_new);
   const T h = neg_mul_add(v_bar.z, dt, p.h);
   const T h_bar = T(0.5) * (h + p.h);
   const T lat = p.lat + v_bar.x * dt / (R_M_mid + h_bar);
   const T lat_bar = T(0.5) * (lat + p.lat);
   const auto [s, c] = sin_cos(lat_bar);
-  // (R_N + h̄) cos φ̄ = (a + h̄ w) cos φ̄ / w with w = √(1 − e² sin²φ̄), R_N = a / w: one division, not two.
-  const T w = sqrt(wgs84::w2_from_sin(s));
-  const T lon = p.lon + v_bar.y * dt * w / (mul_add(h_bar, w, T(wgs84::kA)) * c);
+  // R_N = a / w from the series for 1/w (no square root): one division for (R_N + h̄) cos φ̄.
+  const T lon = p.lon + v_bar.y * dt / (mul_add(T(wgs84::kA), wgs84::inv_w_from_sin(s), h_bar) * c);
   return {lat, lon, h};
 }
 

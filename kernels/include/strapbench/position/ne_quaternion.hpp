@@ -32,7 +32,8 @@ struct NeQuaternion {
     // ρ_w of a w-frame velocity (vx, vy) with the transport-rate matrix K in NED and radii R_N, R_M.
     auto rho = [&](const T& vx, const T& vy, const T& R_N, const T& R_M, const T& hh) {
       const T vn = ca0 * vx - sa0 * vy, ve = sa0 * vx + ca0 * vy;  // R_z(α) v_w
-      const T rn = ve / (R_N + hh), re = -vn / (R_M + hh);
+      const T a = R_N + hh, b = R_M + hh, d = T(1.0) / (a * b);    // one division for both quotients
+      const T rn = ve * (d * b), re = -vn * (d * a);
       return Vec3<T>{ca0 * rn + sa0 * re, ca0 * re - sa0 * rn, T(0.0)};  // R_z(−α) ρ_ned
     };
     const T vx0 = ca0 * s.v_n.x + sa0 * s.v_n.y, vy0 = ca0 * s.v_n.y - sa0 * s.v_n.x;
@@ -42,7 +43,7 @@ struct NeQuaternion {
     const T vx1 = ca1 * v_new.x + sa1 * v_new.y, vy1 = ca1 * v_new.y - sa1 * v_new.x;
     const Vec3<T> xi =
         rho(T(0.5) * (vx0 + vx1), T(0.5) * (vy0 + vy1), e_mid.radii.R_N, e_mid.radii.R_M, h_bar) * dt;
-    s.q_ne = normalized(s.q_ne * quat_from_rotvec(xi));
+    s.q_ne = renormalized(s.q_ne * quat_from_rotvec(xi));
     const NePosition<T> p = geodetic_from_quat_ne(s.q_ne);
     return {p.lat, p.lon, h};
   }

@@ -12,8 +12,7 @@ struct Rectangular {
   static Geodetic<T> update(NavState<T>& s, const Vec3<T>& /*v_new*/, const T& dt,
                             const LocalEarth<T>& e_prev, const LocalEarth<T>& /*e_mid*/) {
     const Vec3<T>& v = s.v_n;
-    return {s.lat + v.x * dt / (e_prev.radii.R_M + s.h),
-            s.lon + v.y * dt / ((e_prev.radii.R_N + s.h) * e_prev.cos_lat), s.h - v.z * dt};
+    return {s.lat + v.x * dt * e_prev.inv_b, s.lon + v.y * dt * e_prev.inv_ac, s.h - v.z * dt};
   }
 };
 

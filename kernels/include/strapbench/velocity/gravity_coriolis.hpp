@@ -32,7 +32,7 @@ struct ExtrapolatedMid {
   template <class T>
   static VelocityStep<T> update(const NavState<T>& s, const Vec3<T>& dvel_n, const T& dt,
                                 const LocalEarth<T>& /*e_prev*/) {
-    const T ratio = T(0.5) * dt / s.dt_prev;
+    const T ratio = half_interval_ratio(dt, s.dt_prev);
     const T lat_mid = extrapolate_mid(s.lat_prev, s.lat, ratio);
     const T h_mid = extrapolate_mid(s.h_prev, s.h, ratio);
     const Vec3<T> v_mid = extrapolate_mid(s.v_n_prev, s.v_n, ratio);
@@ -55,7 +55,7 @@ struct TwoPass {
     const Vec3<T> v_pred = AtPrevious::update(s, dvel_n, dt, e_prev).v_n;
     const Vec3<T> v_mid = T(0.5) * (s.v_n + v_pred);
     const T h_mid = s.h - T(0.5) * v_mid.z * dt;
-    const T lat_mid = s.lat + T(0.5) * v_mid.x * dt / (e_prev.radii.R_M + s.h);
+    const T lat_mid = s.lat + T(0.5) * v_mid.x * dt * e_prev.inv_b;
     const LocalEarth<T> e_mid = local_earth(lat_mid, h_mid, v_mid);
     const Vec3<T> v = s.v_n + velocity::rotate_to_current_n(dvel_n, e_mid.w_in_n() * dt) +
                       velocity::gravity_coriolis(e_mid, v_mid, dt);
