@@ -2,6 +2,7 @@
 // Gauss–Markov statistics, quantization, and lanes equal to the scalar path vehicle by vehicle.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -44,7 +45,9 @@ TEST(ImuGrades, FourGradesOrderedFromConsumerToNavigation) {
   }
 }
 
-// A constant bias adds b·Δt, a scale factor M·Δθ: vehicle by vehicle, against the drawn constants.
+// A constant bias adds b·Δt, a scale factor M·Δθ: vehicle by vehicle, against the drawn constants, the model
+// evaluated in long double. Each component is rounded once (ImuError's corrupt_sample): within ½ ulp of the
+// model, plus the roundings of the error terms before it (~1e-3 ulp here).
 TEST(ImuError, BiasAndScaleAreAppliedAsDefined) {
   ImuErrorSpec spec;
   spec.gyro_bias_deg_h = 10.0;
@@ -54,16 +57,39 @@ TEST(ImuError, BiasAndScaleAreAppliedAsDefined) {
   spec.accel_scale_ppm = 500.0;
   const ImuErrorCoefficients c(spec, 0.01);
   const Increment<double> exact{{0.01, -0.02, 0.005}, {0.05, 0.0, -0.098}, 0.01};
+  using L = long double;
+  const auto model = [&](const Mat3<double>& M, const Vec3<double>& x, const Vec3<double>& b) {
+    const double xs[3] = {x.x, x.y, x.z}, bs[3] = {b.x, b.y, b.z};
+    std::array<L, 3> y{};
+    for (int r = 0; r < 3; ++r) {
+      y[std::size_t(r)] = L(xs[r]) + L(c.dt) * L(bs[r]);
+      for (int k = 0; k < 3; ++k)
+        y[std::size_t(r)] += L(M.m[r][k]) * L(xs[k]);
+    }
+    return y;
+  };
+  const auto ulp = [](double x) { return std::nextafter(std::abs(x), 1e300) - std::abs(x); };
   for (std::uint64_t v = 0; v < 20; ++v) {
     ImuErrorState<double> e = draw_imu_errors<double>(c.si, 9, v);
     const ImuErrorState<double> e0 = e;
     const Increment<double> out = corrupt(exact, e, c, 9, 0, v);
-    const Vec3<double> want_dtheta = exact.dtheta + e0.M_g * exact.dtheta + 0.01 * e0.b_g;
-    const Vec3<double> want_dvel = exact.dvel + e0.M_a * exact.dvel + 0.01 * e0.b_a;
-    EXPECT_NEAR(out.dtheta.x, want_dtheta.x, 1e-18);
-    EXPECT_NEAR(out.dtheta.z, want_dtheta.z, 1e-18);
-    EXPECT_NEAR(out.dvel.x, want_dvel.x, 1e-17);
-    EXPECT_NEAR(out.dvel.z, want_dvel.z, 1e-17);
+    const auto want_dtheta = model(e0.M_g, exact.dtheta, e0.b_g),
+               want_dvel = model(e0.M_a, exact.dvel, e0.b_a);
+    EXPECT_NEAR(out.dtheta.x, double(want_dtheta[0]), 1e-18);
+    EXPECT_NEAR(out.dtheta.z, double(want_dtheta[2]), 1e-18);
+    EXPECT_NEAR(out.dvel.x, double(want_dvel[0]), 1e-17);
+    EXPECT_NEAR(out.dvel.z, double(want_dvel[2]), 1e-17);
+    const double got_dtheta[3] = {out.dtheta.x, out.dtheta.y, out.dtheta.z},
+                 got_dvel[3] = {out.dvel.x, out.dvel.y, out.dvel.z};
+    for (std::size_t r = 0; r < 3; ++r) {
+      EXPECT_LE(double(std::abs(L(got_dtheta[r]) - want_dtheta[r])), 0.501 * ulp(got_dtheta[r]))
+          << "vehicle " << v << " axis " << r;
+      EXPECT_LE(double(std::abs(L(got_dvel[r]) - want_dvel[r])), 0.501 * ulp(got_dvel[r]))
+          << "vehicle " << v << " axis " << r;
+      // the scale factors lie on the grid of 1 + S (what makes I + M exact)
+      EXPECT_EQ((1.0 + e0.M_g.m[r][r]) - 1.0, e0.M_g.m[r][r]);
+      EXPECT_EQ((1.0 + e0.M_a.m[r][r]) - 1.0, e0.M_a.m[r][r]);
+    }
     EXPECT_NE(e0.M_g.m[0][1], 0.0);
   }
 }

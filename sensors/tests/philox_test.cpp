@@ -73,6 +73,34 @@ TEST(Philox, EveryBatchLaneMatchesRandom123KnownAnswers) {
   expect_batch_kats<7>(kKats7);
 }
 
+// VehicleKey's draws (the first round split between the pack and the scalar unit) are philox4x32-7 of the
+// counter (sample, stream, vehicle low, vehicle high) word for word: scalar and in every batch lane, for
+// packs with a vehicle high word and one across 2^32.
+TEST(Philox, VehicleKeyBlocksArePhiloxOfTheirCounter) {
+  using U = IntLanesOf<Batch>;
+  for (std::uint64_t seed : {0ull, 0xffffffffffffffffull, 0x0123456789abcdefull})
+    for (std::uint64_t first : {0ull, 13ull, (1ull << 32) - 3, (5ull << 32) + 77, 0xfffffffffffffff0ull})
+      for (std::uint32_t sample : {0u, 1u, 12345u, 0xfffffffeu, 0xffffffffu})
+        for (std::uint32_t stream : {0u, 1u, 3u, 8u}) {
+          const VehicleKey<U> key(seed, vehicle_lanes<Batch>(first));
+          const auto b = key.block(sample, stream), bl = key.block_low_words(sample, stream);
+          for (std::size_t l = 0; l < kLanes<Batch>; ++l) {
+            const std::uint64_t v = first + l;
+            const auto want = philox4x32<kPhiloxRounds, std::uint64_t>(
+                {sample, stream, v & 0xffffffffu, v >> 32}, std::uint32_t(seed), std::uint32_t(seed >> 32));
+            const auto scalar = VehicleKey<std::uint64_t>(seed, v).block(sample, stream);
+            for (std::size_t i = 0; i < 4; ++i) {
+              alignas(64) std::uint64_t w[kLanes<Batch>], wl[kLanes<Batch>];
+              b[i].store_aligned(w);
+              bl[i].store_aligned(wl);
+              EXPECT_EQ(w[l], want[i]) << "vehicle " << v << " sample " << sample << " word " << i;
+              EXPECT_EQ(wl[l] & 0xffffffffu, want[i]) << "vehicle " << v << " word " << i << " (low words)";
+              EXPECT_EQ(scalar[i], want[i]) << "vehicle " << v << " word " << i << " (scalar)";
+            }
+          }
+        }
+}
+
 // Vehicle i's normals are a function of (seed, sample, stream, i) only: the same in any lane of any pack.
 TEST(Philox, VehicleDrawIsTheSameInAnyLaneOrPack) {
   constexpr std::uint64_t seed = 0x0123456789abcdefull;

@@ -3,9 +3,10 @@
 // per SIMD register, packs across OpenMP threads).
 //
 // Sensor errors are applied on the fly inside the batched loop: every pack reads the one shared stream of
-// exact increments, corrupts it per lane with sensors::corrupt (Philox keyed by seed, vehicle and sample)
-// and steps the kernel; nothing is materialized per vehicle but its state and its error processes. Vehicle
-// i's result depends on (seed, i) only: the same bits for any N, thread count or block split.
+// exact increments, corrupts it per lane (sensors::corrupt_sample: Philox keyed by seed, vehicle and sample,
+// the noise of ~16 samples drawn ahead by sensors::NoiseChunk) and steps the kernel; nothing is materialized
+// per vehicle but its state and its error processes. Vehicle i's result depends on (seed, i) only: the same
+// bits for any N, thread count or block split.
 #pragma once
 
 #include <algorithm>
@@ -81,46 +82,39 @@ class MonteCarloBatch {
   }
 
  private:
+  /// Samples per NoiseChunk: whole pairs of whole updates, about 16 samples (the run's noise is drawn ahead,
+  /// a chunk at a time, while its Philox words and normals stay in the L1 cache).
+  static constexpr std::size_t kChunk = 2 * std::size_t(kSamples) * std::max(1, 8 / kSamples);
+
   /// Flattened, as the batch engine's loop (lane.hpp: otherwise the helpers pass lanes through the stack).
   STRAPBENCH_FLATTEN void advance_packs(std::size_t first, std::size_t last,
                                         std::span<const Increment<double>> exact, std::uint32_t k0) {
     NavState<Batch> s;
     sensors::ImuErrorState<Batch> e;
+    sensors::NoiseChunk<Batch, kChunk> noise;
     std::array<Increment<Batch>, kSamples> m;
     for (std::size_t p = first; p < last; ++p) {
       double* nav = nav_.data() + p * batch::kPack;
       double* err = err_.data() + p * batch::kPack;
       batch::load_pack(s, nav, stride_);
       batch::load_pack(e, err, stride_);
-      const auto vehicles = sensors::vehicle_lanes<Batch>(first_ + p * batch::kPack);
+      const sensors::VehicleKey<sensors::IntLanesOf<Batch>> key(
+          seed_, sensors::vehicle_lanes<Batch>(first_ + p * batch::kPack));
+      sensors::ErrorTerms<Batch> terms = sensors::error_terms(e, coef_);  // constant but for the biases
       const auto broadcast = [&](std::size_t k) {
         const Increment<double>& x = exact[k];
         return Increment<Batch>{{Batch(x.dtheta.x), Batch(x.dtheta.y), Batch(x.dtheta.z)},
                                 {Batch(x.dvel.x), Batch(x.dvel.y), Batch(x.dvel.z)},
                                 Batch(x.dt)};
       };
-      // Two updates at a time where the samples pair up (an even first sample number): the pair's shared
-      // noise block is transformed once (sensors::corrupt_pair). The same values as sample by sample.
-      std::size_t k = 0;
-      if (k0 % 2 == 0) {
-        std::array<Increment<Batch>, 2 * kSamples> m2;
-        for (; k + 2 * kSamples <= exact.size(); k += 2 * kSamples) {
-          for (std::size_t j = 0; j < 2 * kSamples; j += 2) {
-            const auto pair = sensors::corrupt_pair(broadcast(k + j), broadcast(k + j + 1), e, coef_, seed_,
-                                                    k0 + std::uint32_t(k + j), vehicles);
-            m2[j] = pair[0];
-            m2[j + 1] = pair[1];
-          }
-          K::template step<Batch>(s, std::span<const Increment<Batch>, kSamples>(m2.data(), kSamples));
-          K::template step<Batch>(
-              s, std::span<const Increment<Batch>, kSamples>(m2.data() + kSamples, kSamples));
+      for (std::size_t k = 0; k < exact.size(); k += kChunk) {
+        const std::size_t n = std::min(kChunk, exact.size() - k);  // a multiple of kSamples
+        noise.draw(key, coef_, k0 + std::uint32_t(k), n);
+        for (std::size_t u = 0; u < n; u += kSamples) {
+          for (std::size_t j = 0; j < std::size_t(kSamples); ++j)
+            m[j] = sensors::corrupt_sample(broadcast(k + u + j), e, terms, coef_, noise, u + j);
+          K::template step<Batch>(s, std::span<const Increment<Batch>, kSamples>(m));
         }
-      }
-      for (; k < exact.size(); k += kSamples) {
-        for (int j = 0; j < kSamples; ++j)
-          m[std::size_t(j)] = sensors::corrupt(broadcast(k + std::size_t(j)), e, coef_, seed_,
-                                               k0 + std::uint32_t(k) + std::uint32_t(j), vehicles);
-        K::template step<Batch>(s, std::span<const Increment<Batch>, kSamples>(m));
       }
       batch::store_pack(s, nav, stride_);
       batch::store_pack(e, err, stride_);

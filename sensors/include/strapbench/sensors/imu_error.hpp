@@ -21,6 +21,8 @@
 // (`ImuErrorCoefficients` are built once per rate).
 #pragma once
 
+#include <array>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 
@@ -161,13 +163,14 @@ inline ImuErrorState<T> draw_imu_errors(const ImuErrorSi& si, std::uint64_t seed
   const auto vec = [&](int at, double s) {
     return Vec3<T>{T(s) * z[at], T(s) * z[at + 1], T(s) * z[at + 2]};
   };
-  // M = diag(scale) + off-diagonal cross-coupling.
+  // M = diag(scale) + off-diagonal cross-coupling. The scale factors are rounded to the grid of 1 + S (a
+  // change of at most 2^-53, ~1e-12 of a tactical S), so that I + M holds them exactly (`ErrorTerms`).
   const auto mat = [&](int at, double scale, double cross) {
     Mat3<T> m;
     int k = at + 3;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
-        m.m[r][c] = r == c ? T(scale) * z[at + r] : T(cross) * z[k++];
+        m.m[r][c] = r == c ? (T(1.0) + T(scale) * z[at + r]) - T(1.0) : T(cross) * z[k++];
     return m;
   };
   ImuErrorState<T> e;
@@ -195,88 +198,197 @@ inline T round_to_quantum(const T& x, double q) {
 
 /// The six white-noise normals of sample k (gyro x, y, z, accelerometer x, y, z), one vehicle per lane.
 /// Block (k, stream 0) gives four; block (k with its last bit cleared, stream 1) gives four for the two
-/// samples of a pair, the even sample's first two, the odd one's last two, so that a loop over pairs of
-/// samples
-/// (`corrupt_pair`) transforms three blocks per two samples instead of four. The values are a function of
-/// (seed, vehicle, k) only, whichever of the two computes them.
+/// samples of a pair, the even sample's first two, the odd one's last two, so that a run of samples
+/// transforms three blocks per two samples instead of four (`NoiseChunk`). The values are a function of
+/// (seed, vehicle, k) only, whichever pairing computes them.
 template <class T>
 struct WhiteNoise {
   std::array<T, 6> n;
 };
+
+/// Every normal that samples k0 … k0 + n − 1 (n ≤ MaxSamples) of one key's vehicles draw: the white noise
+/// of each sample, in pairs where two samples share their block (an even sample and the next one in the
+/// run), and the Gauss–Markov drive of the samples k ≡ 0 (mod kGaussMarkovEvery), blocks (k, 2) and
+/// (k, 3). All the run's Philox blocks are computed first and then all their transforms: independent work
+/// that the core overlaps, where drawing inside each sample's update waited on each block's long chain of
+/// dependent rounds and transform. The same values as sample by sample (`corrupt`).
+template <class T, std::size_t MaxSamples>
+class NoiseChunk {
+  using U = IntLanesOf<T>;
+
+ public:
+  void draw(const VehicleKey<U>& key, const ImuErrorCoefficients& c, std::uint32_t k0, std::size_t n) {
+    assert(n <= MaxSamples);
+    k0_ = k0;
+    white_ = c.white_noise;  // the grade: the same for every lane
+    std::size_t b = 0;
+    if (white_) {
+      for (std::size_t j = 0; j < n;) {
+        const std::uint32_t k = k0 + std::uint32_t(j);
+        own_[j] = std::uint8_t(b);
+        words_[b++] = key.block_low_words(k, 0);
+        if (k % 2 == 0 && j + 1 < n) {
+          own_[j + 1] = std::uint8_t(b);
+          words_[b++] = key.block_low_words(k + 1, 0);
+          shared_[j] = shared_[j + 1] = std::uint8_t(b);
+          words_[b++] = key.block_low_words(k, 1);
+          j += 2;
+        } else {
+          shared_[j] = std::uint8_t(b);
+          words_[b++] = key.block_low_words(k & ~1u, 1);
+          j += 1;
+        }
+      }
+    }
+    gm_first_ = b;
+    if (c.gauss_markov)
+      for (std::size_t j = first_gauss_markov(); j < n; j += kGaussMarkovEvery) {
+        const std::uint32_t k = k0 + std::uint32_t(j);
+        words_[b++] = key.block_low_words(k, 2);
+        words_[b++] = key.block_low_words(k, 3);
+      }
+    for (std::size_t i = 0; i < b; ++i)
+      normals_[i] = normals4<T>(words_[i]);
+  }
+
+  /// The sample number of the run's sample j.
+  std::uint32_t sample(std::size_t j) const { return k0_ + std::uint32_t(j); }
+  /// Sample j's white noise (zero for a grade without ARW and VRW).
+  WhiteNoise<T> white(std::size_t j) const {
+    if (!white_)
+      return {{T(0.0), T(0.0), T(0.0), T(0.0), T(0.0), T(0.0)}};
+    const std::array<T, 4>& own = normals_[own_[j]];
+    const std::array<T, 4>& shared = normals_[shared_[j]];
+    const std::size_t at = sample(j) % 2 == 0 ? 0 : 2;
+    return {{own[0], own[1], own[2], own[3], shared[at], shared[at + 1]}};
+  }
+  /// The Gauss–Markov drive's blocks (k, 2) and (k, 3) of sample j, k = sample(j) ≡ 0 (mod
+  /// kGaussMarkovEvery), of a grade with bias instability.
+  std::array<std::array<T, 4>, 2> gauss_markov(std::size_t j) const {
+    const std::size_t i = gm_first_ + 2 * ((j - first_gauss_markov()) / kGaussMarkovEvery);
+    return {normals_[i], normals_[i + 1]};
+  }
+
+ private:
+  std::size_t first_gauss_markov() const {
+    return (kGaussMarkovEvery - k0_ % kGaussMarkovEvery) % kGaussMarkovEvery;
+  }
+  // Pairs take three blocks per two samples; a run has at most two unpaired samples (its first, odd, and its
+  // last), two blocks each; the Gauss–Markov updates two blocks each.
+  static constexpr std::size_t kMaxBlocks =
+      3 * (MaxSamples / 2) + 4 + 2 * (MaxSamples / kGaussMarkovEvery + 1);
+  static_assert(kMaxBlocks < 256);
+  std::uint32_t k0_ = 0;
+  bool white_ = false;
+  std::size_t gm_first_ = 0;
+  std::array<std::uint8_t, MaxSamples> own_{}, shared_{};
+  std::array<PhiloxBlock<U>, kMaxBlocks> words_;
+  std::array<std::array<T, 4>, kMaxBlocks> normals_;
+};
+
+/// One vehicle's deterministic error terms per lane in the form the per-sample update uses: I + M (exact:
+/// the drawn scale factors lie on the grid of 1 + S, `draw_imu_errors`), S₂/Δt and the biases times Δt, a
+/// function of its ImuErrorState and the coefficients only. They change only with the Gauss–Markov biases,
+/// so a loop over samples computes them once and refreshes the biases after each update (`refresh_biases`).
 template <class T>
-inline WhiteNoise<T> white_noise_of(const std::array<T, 4>& own, const std::array<T, 4>& shared, bool odd) {
-  const int at = odd ? 2 : 0;
-  return {{own[0], own[1], own[2], own[3], shared[std::size_t(at)], shared[std::size_t(at) + 1]}};
+struct ErrorTerms {
+  Mat3<T> A_g;        ///< I + M_ω [-]
+  Mat3<T> A_a;        ///< I + M_f [-]
+  Vec3<T> s2_dt;      ///< S₂/Δt [s/m]
+  Vec3<T> bias_dt_g;  ///< (b_ω + β_ω)Δt [rad]
+  Vec3<T> bias_dt_a;  ///< (b_f + β_f + δg)Δt [m/s]
+};
+template <class T>
+inline void refresh_biases(ErrorTerms<T>& t, const ImuErrorState<T>& e, const ImuErrorCoefficients& c) {
+  const T dt(c.dt);
+  t.bias_dt_g = dt * (e.b_g + e.gm_g);
+  t.bias_dt_a = dt * (e.b_a + e.gm_a + e.dg_b);
+}
+template <class T>
+inline ErrorTerms<T> error_terms(const ImuErrorState<T>& e, const ImuErrorCoefficients& c) {
+  ErrorTerms<T> t;
+  t.A_g = e.M_g;
+  t.A_a = e.M_a;
+  for (int i = 0; i < 3; ++i) {
+    t.A_g.m[i][i] = T(1.0) + e.M_g.m[i][i];  // exact
+    t.A_a.m[i][i] = T(1.0) + e.M_a.m[i][i];
+  }
+  t.s2_dt = e.s2_a * T(1.0 / c.dt);
+  refresh_biases(t, e, c);
+  return t;
 }
 
 namespace detail {
-/// Sample k's errors on the exact increment, with its white-noise normals given; advances e's processes.
+/// Row r of A·v + c, fused with the diagonal's product last: A_rr·v_r + (A_rs·v_s + (A_rt·v_t + c)).
 template <class T>
-inline Increment<T> apply_errors(const Increment<T>& exact, ImuErrorState<T>& e,
-                                 const ImuErrorCoefficients& c, const WhiteNoise<T>& w, std::uint64_t seed,
-                                 std::uint32_t k, const IntLanesOf<T>& vehicle) {
-  const T dt(c.dt);
+inline T row_times_plus(const Mat3<T>& A, int r, const Vec3<T>& v, const T& c) {
+  const T* x[3] = {&v.x, &v.y, &v.z};
+  const int s = (r + 1) % 3, u = (r + 2) % 3;
+  return mul_add(A.m[r][r], *x[r], mul_add(A.m[r][s], *x[s], mul_add(A.m[r][u], *x[u], c)));
+}
+}  // namespace detail
+
+/// Sample j of `noise`'s run: the exact increment in, the corrupted one out, from e and its terms t; then e's
+/// processes advanced (the quantization residuals; on every kGaussMarkovEvery-th sample the Gauss–Markov
+/// biases, and t's biases with them). Per axis, fused from the right,
+///   Δθ̃ = (I + M_ω)Δθ + ((b_ω + β_ω)Δt + σ_ARW√Δt·n),
+///   Δṽ = (I + M_f)Δv + ((S₂/Δt·Δv)·Δv + ((b_f + β_f + δg)Δt + σ_VRW√Δt·n)):
+/// the diagonal's product (1 + S)Δθ is exact inside its fused operation and the roundings before it are at
+/// the error's magnitude, so each component is rounded once at the increment's (within ½ ulp of the exact
+/// model value, up to ~1e-4 ulp).
+template <class T, std::size_t M>
+inline Increment<T> corrupt_sample(const Increment<T>& exact, ImuErrorState<T>& e, ErrorTerms<T>& t,
+                                   const ImuErrorCoefficients& c, const NoiseChunk<T, M>& noise,
+                                   std::size_t j) {
+  const WhiteNoise<T> w = noise.white(j);
+  const T arw(c.arw_sigma), vrw(c.vrw_sigma);
+  const Vec3<T>& dth = exact.dtheta;
+  const Vec3<T>& dv = exact.dvel;
+  using detail::row_times_plus;
   Increment<T> out;
-  const Vec3<T> rate_bias = e.b_g + e.gm_g;
-  out.dtheta = exact.dtheta + e.M_g * exact.dtheta +
-               mul_add(dt, rate_bias, T(c.arw_sigma) * Vec3<T>{w.n[0], w.n[1], w.n[2]});
-  const Vec3<T> dv = exact.dvel;
-  const Vec3<T> dv2{dv.x * dv.x, dv.y * dv.y, dv.z * dv.z};
-  const T inv_dt(1.0 / c.dt);
-  const Vec3<T> nonlin{e.s2_a.x * dv2.x * inv_dt, e.s2_a.y * dv2.y * inv_dt, e.s2_a.z * dv2.z * inv_dt};
-  const Vec3<T> force_bias = e.b_a + e.gm_a + e.dg_b;
-  out.dvel =
-      dv + e.M_a * dv + nonlin + mul_add(dt, force_bias, T(c.vrw_sigma) * Vec3<T>{w.n[3], w.n[4], w.n[5]});
+  out.dtheta = {row_times_plus(t.A_g, 0, dth, mul_add(arw, w.n[0], t.bias_dt_g.x)),
+                row_times_plus(t.A_g, 1, dth, mul_add(arw, w.n[1], t.bias_dt_g.y)),
+                row_times_plus(t.A_g, 2, dth, mul_add(arw, w.n[2], t.bias_dt_g.z))};
+  out.dvel = {
+      row_times_plus(t.A_a, 0, dv, mul_add(t.s2_dt.x * dv.x, dv.x, mul_add(vrw, w.n[3], t.bias_dt_a.x))),
+      row_times_plus(t.A_a, 1, dv, mul_add(t.s2_dt.y * dv.y, dv.y, mul_add(vrw, w.n[4], t.bias_dt_a.y))),
+      row_times_plus(t.A_a, 2, dv, mul_add(t.s2_dt.z * dv.z, dv.z, mul_add(vrw, w.n[5], t.bias_dt_a.z)))};
   out.dt = exact.dt;
-  // The Gauss–Markov update on every kGaussMarkovEvery-th sample: six normals from blocks (k, 2) and (k, 3).
-  // Whether it runs depends on the grade and the sample number only: the same for every lane.
-  if (c.gauss_markov && k % kGaussMarkovEvery == 0) {
-    const auto g0 = normals4<T>(seed, k, 2, vehicle), g1 = normals4<T>(seed, k, 3, vehicle);
-    e.gm_g = mul_add(T(c.gyro_gm_phi), e.gm_g, T(c.gyro_gm_drive) * Vec3<T>{g0[0], g0[1], g0[2]});
-    e.gm_a = mul_add(T(c.accel_gm_phi), e.gm_a, T(c.accel_gm_drive) * Vec3<T>{g0[3], g1[0], g1[1]});
-  }
   if (c.si.dtheta_lsb > 0.0) {
     const Vec3<T> want = out.dtheta + e.res_dtheta;
-    out.dtheta = {round_to_quantum(want.x, c.si.dtheta_lsb), round_to_quantum(want.y, c.si.dtheta_lsb),
-                  round_to_quantum(want.z, c.si.dtheta_lsb)};
+    out.dtheta = {detail::round_to_quantum(want.x, c.si.dtheta_lsb),
+                  detail::round_to_quantum(want.y, c.si.dtheta_lsb),
+                  detail::round_to_quantum(want.z, c.si.dtheta_lsb)};
     e.res_dtheta = want - out.dtheta;
   }
   if (c.si.dvel_lsb > 0.0) {
     const Vec3<T> want = out.dvel + e.res_dvel;
-    out.dvel = {round_to_quantum(want.x, c.si.dvel_lsb), round_to_quantum(want.y, c.si.dvel_lsb),
-                round_to_quantum(want.z, c.si.dvel_lsb)};
+    out.dvel = {detail::round_to_quantum(want.x, c.si.dvel_lsb),
+                detail::round_to_quantum(want.y, c.si.dvel_lsb),
+                detail::round_to_quantum(want.z, c.si.dvel_lsb)};
     e.res_dvel = want - out.dvel;
+  }
+  // The Gauss–Markov update after the sample that used the held value. Whether it runs depends on the grade
+  // and the sample number only: the same for every lane.
+  if (c.gauss_markov && noise.sample(j) % kGaussMarkovEvery == 0) {
+    const auto [g0, g1] = noise.gauss_markov(j);
+    e.gm_g = mul_add(T(c.gyro_gm_phi), e.gm_g, T(c.gyro_gm_drive) * Vec3<T>{g0[0], g0[1], g0[2]});
+    e.gm_a = mul_add(T(c.accel_gm_phi), e.gm_a, T(c.accel_gm_drive) * Vec3<T>{g0[3], g1[0], g1[1]});
+    refresh_biases(t, e, c);
   }
   return out;
 }
-}  // namespace detail
 
 /// Sample k of one vehicle per lane: the exact increment in, the corrupted one out; advances e's processes.
+/// (A loop over samples keeps one ErrorTerms and draws runs of samples with NoiseChunk instead: the same
+/// values.)
 template <class T>
 inline Increment<T> corrupt(const Increment<T>& exact, ImuErrorState<T>& e, const ImuErrorCoefficients& c,
                             std::uint64_t seed, std::uint32_t k, const IntLanesOf<T>& vehicle) {
-  WhiteNoise<T> w{};
-  if (c.white_noise)  // the grade: the same for every lane
-    w = white_noise_of<T>(normals4<T>(seed, k, 0, vehicle), normals4<T>(seed, k & ~1u, 1, vehicle),
-                          (k & 1u) != 0);
-  return detail::apply_errors(exact, e, c, w, seed, k, vehicle);
-}
-
-/// Samples k and k + 1 (k even): the same as two calls of `corrupt`, with the pair's shared block transformed
-/// once.
-template <class T>
-inline std::array<Increment<T>, 2> corrupt_pair(const Increment<T>& exact0, const Increment<T>& exact1,
-                                                ImuErrorState<T>& e, const ImuErrorCoefficients& c,
-                                                std::uint64_t seed, std::uint32_t k,
-                                                const IntLanesOf<T>& vehicle) {
-  WhiteNoise<T> w0{}, w1{};
-  if (c.white_noise) {
-    const auto shared = normals4<T>(seed, k, 1, vehicle);
-    w0 = white_noise_of<T>(normals4<T>(seed, k, 0, vehicle), shared, false);
-    w1 = white_noise_of<T>(normals4<T>(seed, k + 1, 0, vehicle), shared, true);
-  }
-  const Increment<T> out0 = detail::apply_errors(exact0, e, c, w0, seed, k, vehicle);
-  return {out0, detail::apply_errors(exact1, e, c, w1, seed, k + 1, vehicle)};
+  NoiseChunk<T, 1> noise;
+  noise.draw(VehicleKey<IntLanesOf<T>>(seed, vehicle), c, k, 1);
+  ErrorTerms<T> t = error_terms(e, c);
+  return corrupt_sample(exact, e, t, c, noise, 0);
 }
 
 }  // namespace strapbench::sensors

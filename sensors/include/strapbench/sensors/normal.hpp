@@ -90,27 +90,59 @@ inline xsimd::batch<float, A> select_float(const xsimd::batch_bool<float, A>& c,
 }
 }  // namespace detail
 
-/// ln u for u in [2^-32, 1] (what `box_muller_float` feeds it): u = 2^e·m, m in [√½, √2),
-/// ln u = e·ln 2 + 2 atanh s, s = (m − 1)/(m + 1), |s| ≤ 0.1716, the atanh series to s^9 (first dropped term
-/// < 2e-9 relative: under float rounding), ln 2 in fdlibm's two float parts. Within 2 ulp (float) of the
-/// exact value (sensors/tests/philox_test.cpp checks against long double logl).
-template <class F>
-inline F log_unit_float(const F& u) {
-  const auto bits = detail::float_to_bits(u);
-  using W = std::remove_cv_t<decltype(bits)>;
-  const F m1 = detail::bits_to_float((bits & W(0x007FFFFFu)) | W(0x3F800000u));  // [1, 2)
-  const auto big = m1 > F(1.41421354f);
-  const F m = detail::select_float(big, F(0.5f) * m1, m1);
-  // the biased exponent as an integer-valued float: 2^23 + field, exactly, then unbiased
-  const F e = detail::bits_to_float((bits >> 23) | W(0x4B000000u)) - F(8388608.0f + 127.0f) +
-              detail::select_float(big, F(1.0f), F(0.0f));
+namespace detail {
+inline std::int32_t as_signed(std::uint32_t w) {
+  return static_cast<std::int32_t>(w);
+}
+template <class A>
+inline xsimd::batch<std::int32_t, A> as_signed(const xsimd::batch<std::uint32_t, A>& w) {
+  return xsimd::bitwise_cast<xsimd::batch<std::int32_t, A>>(w);
+}
+inline std::uint32_t as_unsigned(std::int32_t w) {
+  return static_cast<std::uint32_t>(w);
+}
+template <class A>
+inline xsimd::batch<std::uint32_t, A> as_unsigned(const xsimd::batch<std::int32_t, A>& w) {
+  return xsimd::bitwise_cast<xsimd::batch<std::uint32_t, A>>(w);
+}
+inline float int_to_float(std::int32_t i) {
+  return static_cast<float>(i);
+}
+template <class A>
+inline xsimd::batch<float, A> int_to_float(const xsimd::batch<std::int32_t, A>& i) {
+  return xsimd::batch_cast<float>(i);
+}
+
+/// Scale·ln u for u in [2^-32, 1] and Scale a power of two (1 or −2: a power of two scales every rounding
+/// exactly, so −2·ln u costs no multiply of its own). u = 2^e·m, m in [√½, √2): subtracting the bits of
+/// √½ (rounded up) from u's moves the mantissas at or above √½'s into the binade below, so that e is the
+/// arithmetic shift of the difference and m its mantissa field put back, in integer operations only.
+/// ln u = e·ln 2 + 2 atanh s, s = (m − 1)/(m + 1), |s| ≤ 0.1716, the atanh series to s^9 (first dropped
+/// term < 2e-9 relative: under float rounding), ln 2 in fdlibm's two float parts.
+template <int Scale, class F>
+inline F scaled_log_unit_float(const F& u) {
+  static_assert(Scale == 1 || Scale == -2);
+  constexpr std::uint32_t kSqrtHalfBits = 0x3F3504F4u;  // the float above √½ = 0x1.6a09e6p-1 (0x3F3504F3)
+  const auto x = detail::as_signed(detail::float_to_bits(u)) - std::int32_t(kSqrtHalfBits);
+  using I = std::remove_cv_t<decltype(x)>;
+  const F e = detail::int_to_float(x >> 23);
+  const F m =
+      detail::bits_to_float(detail::as_unsigned((x & I(0x007FFFFF)) + I(std::int32_t(kSqrtHalfBits))));
   const F s = (m - F(1.0f)) / (m + F(1.0f));
   const F z = s * s;
   using detail::fused;
   const F p = fused(fused(fused(z, F(1.0f / 9.0f), F(1.0f / 7.0f)), z, F(1.0f / 5.0f)), z, F(1.0f / 3.0f));
-  const F two_s = s + s;
+  const F two_s = s * F(2.0f * Scale);
   constexpr float kLn2Hi = 6.9313812256e-01f, kLn2Lo = 9.0580006145e-06f;  // e·kLn2Hi exact for |e| < 2^7
-  return fused(e, F(kLn2Hi), fused(e, F(kLn2Lo), fused(two_s, z * p, two_s)));
+  return fused(e, F(Scale * kLn2Hi), fused(e, F(Scale * kLn2Lo), fused(two_s, z * p, two_s)));
+}
+}  // namespace detail
+
+/// ln u for u in [2^-32, 1] (what `box_muller_float` feeds it; detail::scaled_log_unit_float says how).
+/// Within 2 ulp (float) of the exact value (sensors/tests/philox_test.cpp checks against long double logl).
+template <class F>
+inline F log_unit_float(const F& u) {
+  return detail::scaled_log_unit_float<1>(u);
 }
 
 /// Two standard normals per float lane from two 32-bit words: Box–Muller, z = √(−2 ln u)·(cos θ, sin θ).
@@ -124,7 +156,7 @@ inline std::array<F, 2> box_muller_float(const W& w1, const W& w2) {
   using detail::fused;
   using std::sqrt;
   const F u = fused(detail::half_word_to_float(w1), F(0x1p-31f), F(0x1p-32f));
-  const F radius = sqrt(F(-2.0f) * log_unit_float(u));
+  const F radius = sqrt(detail::scaled_log_unit_float<-2>(u));  // −2 ln u, the bits of −2·log_unit_float(u)
   const F n = detail::bits_to_float((w2 & W(0x003FFFFFu)) | W(0x4B000000u)) - F(8388608.0f);  // exact
   const F r = fused(n + F(0.5f), F(0x1p-22f * 1.57079637f), F(-0.785398185f));
   const F z = r * r;
@@ -134,53 +166,88 @@ inline std::array<F, 2> box_muller_float(const W& w1, const W& w2) {
       fused(fused(z, F(2.443315711809948e-5f), F(-1.388731625493765e-3f)), z, F(4.166664568298827e-2f));
   const F cos_r = fused(z * z, pc, fused(F(-0.5f), z, F(1.0f)));
   // (cos, sin)(qπ/2 + r) = (c, s), (−s, c), (−c, −s), (s, −c) for q = 0..3: bit 30 odd, bit 31 second half
-  const W odd = W(0u) - ((w2 >> 30) & W(1u));  // all ones where q is odd
-  const W cb = detail::float_to_bits(cos_r), sb = detail::float_to_bits(sin_r);
-  const W cos_abs = (cb & ~odd) | (sb & odd), sin_abs = (sb & ~odd) | (cb & odd);
-  const W cos_flip = ((w2 ^ (w2 << 1)) & W(0x80000000u));  // q = 1 or 2: bit 30 ≠ bit 31
+  const auto odd = detail::bits_to_float(w2 & W(0x40000000u)) != F(0.0f);  // 2.0f or 0.0f
+  const F cos_abs = detail::select_float(odd, sin_r, cos_r),
+          sin_abs = detail::select_float(odd, cos_r, sin_r);
+  const W cos_flip = (w2 ^ (w2 << 1)) & W(0x80000000u);  // q = 1 or 2: bit 30 ≠ bit 31
   const W sin_flip = w2 & W(0x80000000u);
-  return {radius * detail::bits_to_float(cos_abs ^ cos_flip),
-          radius * detail::bits_to_float(sin_abs ^ sin_flip)};
+  return {radius * detail::bits_to_float(detail::float_to_bits(cos_abs) ^ cos_flip),
+          radius * detail::bits_to_float(detail::float_to_bits(sin_abs) ^ sin_flip)};
 }
 
 namespace detail {
-/// The even and the odd float lanes of x, each widened (exactly) to a double lane type of half the width.
+/// The lower 32-bit halves of a's and b's 64-bit lanes, a's in the lower half of the result, b's in the upper
+/// (one vpermt2d with AVX-512); the upper halves of a's and b's lanes are never read.
 template <class A>
-inline std::array<xsimd::batch<double, A>, 2> widen_even_odd(const xsimd::batch<float, A>& x) {
-  using D = xsimd::batch<double, A>;
+inline xsimd::batch<std::uint32_t, A> low_words(const xsimd::batch<std::uint64_t, A>& a,
+                                                const xsimd::batch<std::uint64_t, A>& b) {
+  using W = xsimd::batch<std::uint32_t, A>;
 #if XSIMD_WITH_AVX512F
-  if constexpr (std::is_base_of_v<xsimd::avx512f, A>) {
-    const __m512i xi = _mm512_castps_si512(x);
-    const __m256i even = _mm512_cvtepi64_epi32(xi), odd = _mm512_cvtepi64_epi32(_mm512_srli_epi64(xi, 32));
-    return {D(_mm512_cvtps_pd(_mm256_castsi256_ps(even))), D(_mm512_cvtps_pd(_mm256_castsi256_ps(odd)))};
-  }
+  if constexpr (std::is_base_of_v<xsimd::avx512f, A>)
+    return W(_mm512_permutex2var_epi32(
+        a, _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30), b));
 #endif
 #if XSIMD_WITH_AVX2
   if constexpr (std::is_base_of_v<xsimd::avx2, A> && !std::is_base_of_v<xsimd::avx512f, A>) {
-    const __m256 p = _mm256_permutevar8x32_ps(x, _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7));
-    return {D(_mm256_cvtps_pd(_mm256_castps256_ps128(p))), D(_mm256_cvtps_pd(_mm256_extractf128_ps(p, 1)))};
+    // [a0 a2 b0 b2 | a4 a6 b4 b6] in dwords, then the middle 64-bit pairs swapped
+    const __m256 ab =
+        _mm256_shuffle_ps(_mm256_castsi256_ps(a), _mm256_castsi256_ps(b), _MM_SHUFFLE(2, 0, 2, 0));
+    return W(_mm256_castpd_si256(_mm256_permute4x64_pd(_mm256_castps_pd(ab), _MM_SHUFFLE(3, 1, 2, 0))));
+  }
+#endif
+#if XSIMD_WITH_SSE2
+  if constexpr (std::is_base_of_v<xsimd::sse2, A> && !std::is_base_of_v<xsimd::avx, A>)
+    return W(
+        _mm_castps_si128(_mm_shuffle_ps(_mm_castsi128_ps(a), _mm_castsi128_ps(b), _MM_SHUFFLE(2, 0, 2, 0))));
+#endif
+  constexpr std::size_t n = xsimd::batch<std::uint64_t, A>::size;
+  alignas(64) std::uint64_t va[n], vb[n];
+  alignas(64) std::uint32_t w[2 * n];
+  a.store_aligned(va);
+  b.store_aligned(vb);
+  for (std::size_t i = 0; i < n; ++i)
+    w[i] = std::uint32_t(va[i]), w[n + i] = std::uint32_t(vb[i]);
+  return W::load_aligned(w);
+}
+
+/// The lower and the upper half of x's float lanes, each widened (exactly) to a double lane type of half the
+/// width.
+template <class A>
+inline std::array<xsimd::batch<double, A>, 2> widen_halves(const xsimd::batch<float, A>& x) {
+  using D = xsimd::batch<double, A>;
+#if XSIMD_WITH_AVX512F
+  if constexpr (std::is_base_of_v<xsimd::avx512f, A>) {
+    const __m512 v = x;
+    return {D(_mm512_cvtps_pd(_mm512_castps512_ps256(v))),
+            D(_mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(v), 1))))};
+  }
+#endif
+#if XSIMD_WITH_AVX
+  if constexpr (std::is_base_of_v<xsimd::avx, A> && !std::is_base_of_v<xsimd::avx512f, A>) {
+    const __m256 v = x;
+    return {D(_mm256_cvtps_pd(_mm256_castps256_ps128(v))), D(_mm256_cvtps_pd(_mm256_extractf128_ps(v, 1)))};
   }
 #endif
 #if XSIMD_WITH_SSE2
   if constexpr (std::is_base_of_v<xsimd::sse2, A> && !std::is_base_of_v<xsimd::avx, A>) {
     const __m128 v = x;
-    return {D(_mm_cvtps_pd(_mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 0, 2, 0)))),
-            D(_mm_cvtps_pd(_mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 1, 3, 1))))};
+    return {D(_mm_cvtps_pd(v)), D(_mm_cvtps_pd(_mm_movehl_ps(v, v)))};
   }
 #endif
   constexpr std::size_t n = D::size;
   alignas(64) float f[2 * n];
-  alignas(64) double even[n], odd[n];
+  alignas(64) double lo[n], hi[n];
   x.store_aligned(f);
   for (std::size_t i = 0; i < n; ++i)
-    even[i] = f[2 * i], odd[i] = f[2 * i + 1];
-  return {D::load_aligned(even), D::load_aligned(odd)};
+    lo[i] = f[i], hi[i] = f[n + i];
+  return {D::load_aligned(lo), D::load_aligned(hi)};
 }
 }  // namespace detail
 
-/// Four standard normals from one Philox block: Box–Muller on the pairs (w0, w1) and (w2, w3), in that
-/// order. For a batch, both pairs go through one float transform of twice the lanes (pair (w0, w1) in the
-/// even 32-bit lanes: each 64-bit word's low half; (w2, w3) in the odd ones).
+/// Four standard normals from one Philox block (each word in the lower half of its lane; the upper halves
+/// are not read): Box–Muller on the pairs (w0, w1) and (w2, w3), in that order. For a batch, both pairs go
+/// through one float transform of twice the lanes (pair (w0, w1) in the lower half of the float lanes,
+/// (w2, w3) in the upper).
 template <class T>
 inline std::array<T, 4> normals4(const PhiloxBlock<IntLanesOf<T>>& w) {
   if constexpr (kLanes<T> == 1) {
@@ -189,21 +256,25 @@ inline std::array<T, 4> normals4(const PhiloxBlock<IntLanesOf<T>>& w) {
     return {T(a[0]), T(a[1]), T(b[0]), T(b[1])};
   } else {
     using F = typename detail::FloatLanes<T>::F;
-    using W = typename detail::FloatLanes<T>::W;
-    const W w1 = xsimd::bitwise_cast<W>(w[0] | (w[2] << 32)),
-            w2 = xsimd::bitwise_cast<W>(w[1] | (w[3] << 32));
-    const auto z = box_muller_float<F>(w1, w2);
-    const auto [cos_a, cos_b] = detail::widen_even_odd(z[0]);
-    const auto [sin_a, sin_b] = detail::widen_even_odd(z[1]);
+    const auto z = box_muller_float<F>(detail::low_words(w[0], w[2]), detail::low_words(w[1], w[3]));
+    const auto [cos_a, cos_b] = detail::widen_halves(z[0]);
+    const auto [sin_a, sin_b] = detail::widen_halves(z[1]);
     return {cos_a, sin_a, cos_b, sin_b};
   }
+}
+
+/// Four standard normals of block (sample, stream) of key's vehicles.
+template <class T>
+inline std::array<T, 4> normals4(const VehicleKey<IntLanesOf<T>>& key, std::uint32_t sample,
+                                 std::uint32_t stream) {
+  return normals4<T>(key.block_low_words(sample, stream));
 }
 
 /// Four standard normals of (seed, sample, stream, vehicle lanes).
 template <class T>
 inline std::array<T, 4> normals4(std::uint64_t seed, std::uint32_t sample, std::uint32_t stream,
                                  const IntLanesOf<T>& vehicle) {
-  return normals4<T>(philox_draw(seed, sample, stream, vehicle));
+  return normals4<T>(VehicleKey<IntLanesOf<T>>(seed, vehicle), sample, stream);
 }
 
 }  // namespace strapbench::sensors

@@ -66,22 +66,32 @@ using PhiloxBlock = std::array<U, 4>;
 inline constexpr std::uint32_t kPhiloxM0 = 0xD2511F53u, kPhiloxM1 = 0xCD9E8D57u;  ///< round multipliers
 inline constexpr std::uint32_t kPhiloxW0 = 0x9E3779B9u, kPhiloxW1 = 0xBB67AE85u;  ///< Weyl key increments
 
-/// Philox4x32 with R rounds (10: the published, crush-resistant choice) of counter c under key (k0, k1).
-/// Every counter word must be below 2^32.
-template <int R = 10, class U>
-inline PhiloxBlock<U> philox4x32(PhiloxBlock<U> c, std::uint32_t k0, std::uint32_t k1) {
-  const U lo_mask = U(std::uint64_t(0xffffffffu));
+namespace detail {
+/// R rounds of Philox4x32 from counter c under key (k0, k1) as the first round's key. Only the lower half of
+/// each 64-bit word is read and the lower halves of the result are Random123's words; the upper halves may
+/// carry garbage, in and out (the products read only the lower halves: one mask at the end of philox4x32
+/// instead of two per round).
+template <int R, class U>
+inline PhiloxBlock<U> philox_rounds(PhiloxBlock<U> c, std::uint32_t k0, std::uint32_t k1) {
   const U m0 = U(std::uint64_t(kPhiloxM0)), m1 = U(std::uint64_t(kPhiloxM1));
   for (int r = 0; r < R; ++r) {
     if (r > 0) {  // the key schedule is uniform: a branch on the round, never on a lane
       k0 += kPhiloxW0;
       k1 += kPhiloxW1;
     }
-    // Each word's upper half may carry garbage between rounds: the products read only the lower halves, and
-    // the lower halves are exactly Random123's words. One mask at the end instead of two per round.
     const U p0 = mul_u32(c[0], m0), p1 = mul_u32(c[2], m1);
     c = {(p1 >> 32) ^ c[1] ^ U(std::uint64_t(k0)), p1, (p0 >> 32) ^ c[3] ^ U(std::uint64_t(k1)), p0};
   }
+  return c;
+}
+}  // namespace detail
+
+/// Philox4x32 with R rounds (10: the published, crush-resistant choice) of counter c under key (k0, k1).
+/// Every counter word must be below 2^32.
+template <int R = 10, class U>
+inline PhiloxBlock<U> philox4x32(PhiloxBlock<U> c, std::uint32_t k0, std::uint32_t k1) {
+  const U lo_mask = U(std::uint64_t(0xffffffffu));
+  c = detail::philox_rounds<R, U>(c, k0, k1);
   return {c[0] & lo_mask, c[1] & lo_mask, c[2] & lo_mask, c[3] & lo_mask};
 }
 
@@ -107,13 +117,46 @@ inline constexpr int kPhiloxRounds = 7;
 
 /// The strapbench keying: key = the 64-bit seed; counter = (sample, stream, vehicle low, vehicle high).
 /// `stream` tells apart the draws of one sample (which quantity, which block of four).
+///
+/// Philox's first round multiplies counter words 0 (the sample, the same in every lane) and 2 (the vehicle's
+/// low word, the same in every draw of that vehicle), so `VehicleKey` computes the vehicle's half of it once
+/// per pack and the sample's half on the scalar unit: `block` gives philox4x32<kPhiloxRounds> of the counter
+/// exactly (sensors/tests/philox_test.cpp checks it against the plain rounds), at six vector rounds of seven.
+template <class U>
+class VehicleKey {
+ public:
+  VehicleKey(std::uint64_t seed, const U& vehicle)
+      : k0_(std::uint32_t(seed)),
+        k1_(std::uint32_t(seed >> 32)),
+        p1_(mul_u32(vehicle, U(std::uint64_t(kPhiloxM1)))),
+        hi_p1_k0_((p1_ >> 32) ^ U(std::uint64_t(k0_))),
+        hi_k1_((vehicle >> 32) ^ U(std::uint64_t(k1_))) {}
+
+  /// Block (sample, stream) of this key's vehicles: Philox4x32-kPhiloxRounds of (sample, stream, vehicle),
+  /// each word in the lower half of its lane; the upper halves are unspecified (what `normals4` reads).
+  PhiloxBlock<U> block_low_words(std::uint32_t sample, std::uint32_t stream) const {
+    static_assert(kPhiloxRounds > 1);
+    const std::uint64_t p0 = std::uint64_t(sample) * kPhiloxM0;  // the round's other product: scalar
+    // After round 1: (hi(p1) ^ stream ^ k0, p1, hi(p0) ^ vehicle_hi ^ k1, p0), read in their lower halves.
+    const PhiloxBlock<U> c{hi_p1_k0_ ^ U(std::uint64_t(stream)), p1_, hi_k1_ ^ U(p0 >> 32), U(p0)};
+    return detail::philox_rounds<kPhiloxRounds - 1, U>(c, k0_ + kPhiloxW0, k1_ + kPhiloxW1);
+  }
+  /// The same with the upper halves cleared: the words as philox4x32 gives them.
+  PhiloxBlock<U> block(std::uint32_t sample, std::uint32_t stream) const {
+    const U lo_mask = U(std::uint64_t(0xffffffffu));
+    const PhiloxBlock<U> c = block_low_words(sample, stream);
+    return {c[0] & lo_mask, c[1] & lo_mask, c[2] & lo_mask, c[3] & lo_mask};
+  }
+
+ private:
+  std::uint32_t k0_, k1_;
+  U p1_, hi_p1_k0_, hi_k1_;
+};
+
 template <class U>
 inline PhiloxBlock<U> philox_draw(std::uint64_t seed, std::uint32_t sample, std::uint32_t stream,
                                   const U& vehicle) {
-  const U lo_mask = U(std::uint64_t(0xffffffffu));
-  return philox4x32<kPhiloxRounds, U>(
-      {U(std::uint64_t(sample)), U(std::uint64_t(stream)), vehicle & lo_mask, vehicle >> 32},
-      std::uint32_t(seed), std::uint32_t(seed >> 32));
+  return VehicleKey<U>(seed, vehicle).block(sample, stream);
 }
 
 }  // namespace strapbench::sensors
