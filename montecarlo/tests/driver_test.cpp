@@ -59,8 +59,9 @@ void check_against_scalar(const char* motion) {
   a.advance(std::span<const Increment<double>>(d.exact.data() + half, n - half), std::uint32_t(half));
   MonteCarloBatch<K> b(20, d.init, spec, 0.01, 2024, 2);
   b.advance(std::span<const Increment<double>>(d.exact.data(), n), 0);
-  // A one-sample kernel can start a block at an odd sample, where the driver corrupts sample by sample
-  // instead of by pairs (sensors::corrupt_pair): the same bits either way.
+  // A one-sample kernel can start a block at an odd sample, whose noise the driver draws unpaired (its own
+  // block and half of the pair's shared one, sensors::NoiseChunk) instead of by pairs: the same bits either
+  // way.
   if constexpr (K::kSamples == 1) {
     MonteCarloBatch<K> odd(20, d.init, spec, 0.01, 2024, 1);
     for (const auto& [from, to] : {std::pair<std::size_t, std::size_t>{0, 3}, {3, 10}, {10, n}})
