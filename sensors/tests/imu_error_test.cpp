@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -218,6 +219,48 @@ TEST(ImuError, QuantizationCarriesItsResidual) {
       worst, worst_v);
   EXPECT_LE(worst, 0.5 + 1e-6);
   EXPECT_LE(worst_v, 0.5 + 1e-6);
+}
+
+// A run of samples drawn at once (NoiseChunk, as the Monte Carlo draws them) gives each sample the normals
+// its definition names: white noise from block (k, 0) and half of (k with the last bit cleared, 1), the
+// Gauss–Markov drive from (k, 2) and (k, 3) at k ≡ 0 (mod 8); for runs of every length up to 16 from even
+// and odd starts, bit for bit.
+TEST(ImuError, NoiseChunkGivesEachSampleItsOwnDraws) {
+  const ImuErrorCoefficients c(find_imu_grade("tactical")->spec, 0.01);
+  const std::uint64_t seed = 77;
+  const auto lanes = vehicle_lanes<Batch>(40);
+  const VehicleKey<IntLanesOf<Batch>> key(seed, lanes);
+  const auto same = [](const Batch& a, const Batch& b) {
+    for (std::size_t l = 0; l < kLanes<Batch>; ++l)
+      if (std::bit_cast<std::uint64_t>(lane_get(a, l)) != std::bit_cast<std::uint64_t>(lane_get(b, l)))
+        return false;
+    return true;
+  };
+  NoiseChunk<Batch, 16> chunk;
+  for (std::uint32_t k0 : {0u, 1u, 6u, 7u, 8u, 13u, 1000001u})
+    for (std::size_t n = 1; n <= 16; ++n) {
+      chunk.draw(key, c, k0, n);
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::uint32_t k = k0 + std::uint32_t(j);
+        const auto own = normals4<Batch>(seed, k, 0, lanes),
+                   shared = normals4<Batch>(seed, k & ~1u, 1, lanes);
+        const WhiteNoise<Batch> w = chunk.white(j);
+        for (std::size_t i = 0; i < 4; ++i)
+          EXPECT_TRUE(same(w.n[i], own[i]))
+              << "k0 " << k0 << " n " << n << " sample " << k << " normal " << i;
+        for (std::size_t i = 0; i < 2; ++i)
+          EXPECT_TRUE(same(w.n[4 + i], shared[2 * (k & 1u) + i]))
+              << "k0 " << k0 << " n " << n << " sample " << k;
+        if (k % kGaussMarkovEvery == 0) {
+          const auto [g0, g1] = chunk.gauss_markov(j);
+          const auto w0 = normals4<Batch>(seed, k, 2, lanes), w1 = normals4<Batch>(seed, k, 3, lanes);
+          for (std::size_t i = 0; i < 4; ++i) {
+            EXPECT_TRUE(same(g0[i], w0[i])) << "k0 " << k0 << " n " << n << " Gauss-Markov sample " << k;
+            EXPECT_TRUE(same(g1[i], w1[i])) << "k0 " << k0 << " n " << n << " Gauss-Markov sample " << k;
+          }
+        }
+      }
+    }
 }
 
 // Every lane of a batch equals the scalar model for its vehicle, bit for bit, over a tactical grade's
