@@ -2,6 +2,8 @@
 // Gauss–Markov statistics, quantization, and lanes equal to the scalar path vehicle by vehicle.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -44,7 +46,9 @@ TEST(ImuGrades, FourGradesOrderedFromConsumerToNavigation) {
   }
 }
 
-// A constant bias adds b·Δt, a scale factor M·Δθ: vehicle by vehicle, against the drawn constants.
+// A constant bias adds b·Δt, a scale factor M·Δθ: vehicle by vehicle, against the drawn constants, the model
+// evaluated in long double. Each component is rounded once (ImuError's corrupt_sample): within ½ ulp of the
+// model, plus the roundings of the error terms before it (~1e-3 ulp here).
 TEST(ImuError, BiasAndScaleAreAppliedAsDefined) {
   ImuErrorSpec spec;
   spec.gyro_bias_deg_h = 10.0;
@@ -54,16 +58,39 @@ TEST(ImuError, BiasAndScaleAreAppliedAsDefined) {
   spec.accel_scale_ppm = 500.0;
   const ImuErrorCoefficients c(spec, 0.01);
   const Increment<double> exact{{0.01, -0.02, 0.005}, {0.05, 0.0, -0.098}, 0.01};
+  using L = long double;
+  const auto model = [&](const Mat3<double>& M, const Vec3<double>& x, const Vec3<double>& b) {
+    const double xs[3] = {x.x, x.y, x.z}, bs[3] = {b.x, b.y, b.z};
+    std::array<L, 3> y{};
+    for (int r = 0; r < 3; ++r) {
+      y[std::size_t(r)] = L(xs[r]) + L(c.dt) * L(bs[r]);
+      for (int k = 0; k < 3; ++k)
+        y[std::size_t(r)] += L(M.m[r][k]) * L(xs[k]);
+    }
+    return y;
+  };
+  const auto ulp = [](double x) { return std::nextafter(std::abs(x), 1e300) - std::abs(x); };
   for (std::uint64_t v = 0; v < 20; ++v) {
     ImuErrorState<double> e = draw_imu_errors<double>(c.si, 9, v);
     const ImuErrorState<double> e0 = e;
     const Increment<double> out = corrupt(exact, e, c, 9, 0, v);
-    const Vec3<double> want_dtheta = exact.dtheta + e0.M_g * exact.dtheta + 0.01 * e0.b_g;
-    const Vec3<double> want_dvel = exact.dvel + e0.M_a * exact.dvel + 0.01 * e0.b_a;
-    EXPECT_NEAR(out.dtheta.x, want_dtheta.x, 1e-18);
-    EXPECT_NEAR(out.dtheta.z, want_dtheta.z, 1e-18);
-    EXPECT_NEAR(out.dvel.x, want_dvel.x, 1e-17);
-    EXPECT_NEAR(out.dvel.z, want_dvel.z, 1e-17);
+    const auto want_dtheta = model(e0.M_g, exact.dtheta, e0.b_g),
+               want_dvel = model(e0.M_a, exact.dvel, e0.b_a);
+    EXPECT_NEAR(out.dtheta.x, double(want_dtheta[0]), 1e-18);
+    EXPECT_NEAR(out.dtheta.z, double(want_dtheta[2]), 1e-18);
+    EXPECT_NEAR(out.dvel.x, double(want_dvel[0]), 1e-17);
+    EXPECT_NEAR(out.dvel.z, double(want_dvel[2]), 1e-17);
+    const double got_dtheta[3] = {out.dtheta.x, out.dtheta.y, out.dtheta.z},
+                 got_dvel[3] = {out.dvel.x, out.dvel.y, out.dvel.z};
+    for (std::size_t r = 0; r < 3; ++r) {
+      EXPECT_LE(double(std::abs(L(got_dtheta[r]) - want_dtheta[r])), 0.501 * ulp(got_dtheta[r]))
+          << "vehicle " << v << " axis " << r;
+      EXPECT_LE(double(std::abs(L(got_dvel[r]) - want_dvel[r])), 0.501 * ulp(got_dvel[r]))
+          << "vehicle " << v << " axis " << r;
+      // the scale factors lie on the grid of 1 + S (what makes I + M exact)
+      EXPECT_EQ((1.0 + e0.M_g.m[r][r]) - 1.0, e0.M_g.m[r][r]);
+      EXPECT_EQ((1.0 + e0.M_a.m[r][r]) - 1.0, e0.M_a.m[r][r]);
+    }
     EXPECT_NE(e0.M_g.m[0][1], 0.0);
   }
 }
@@ -192,6 +219,48 @@ TEST(ImuError, QuantizationCarriesItsResidual) {
       worst, worst_v);
   EXPECT_LE(worst, 0.5 + 1e-6);
   EXPECT_LE(worst_v, 0.5 + 1e-6);
+}
+
+// A run of samples drawn at once (NoiseChunk, as the Monte Carlo draws them) gives each sample the normals
+// its definition names: white noise from block (k, 0) and half of (k with the last bit cleared, 1), the
+// Gauss–Markov drive from (k, 2) and (k, 3) at k ≡ 0 (mod 8); for runs of every length up to 16 from even
+// and odd starts, bit for bit.
+TEST(ImuError, NoiseChunkGivesEachSampleItsOwnDraws) {
+  const ImuErrorCoefficients c(find_imu_grade("tactical")->spec, 0.01);
+  const std::uint64_t seed = 77;
+  const auto lanes = vehicle_lanes<Batch>(40);
+  const VehicleKey<IntLanesOf<Batch>> key(seed, lanes);
+  const auto same = [](const Batch& a, const Batch& b) {
+    for (std::size_t l = 0; l < kLanes<Batch>; ++l)
+      if (std::bit_cast<std::uint64_t>(lane_get(a, l)) != std::bit_cast<std::uint64_t>(lane_get(b, l)))
+        return false;
+    return true;
+  };
+  NoiseChunk<Batch, 16> chunk;
+  for (std::uint32_t k0 : {0u, 1u, 6u, 7u, 8u, 13u, 1000001u})
+    for (std::size_t n = 1; n <= 16; ++n) {
+      chunk.draw(key, c, k0, n);
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::uint32_t k = k0 + std::uint32_t(j);
+        const auto own = normals4<Batch>(seed, k, 0, lanes),
+                   shared = normals4<Batch>(seed, k & ~1u, 1, lanes);
+        const WhiteNoise<Batch> w = chunk.white(j);
+        for (std::size_t i = 0; i < 4; ++i)
+          EXPECT_TRUE(same(w.n[i], own[i]))
+              << "k0 " << k0 << " n " << n << " sample " << k << " normal " << i;
+        for (std::size_t i = 0; i < 2; ++i)
+          EXPECT_TRUE(same(w.n[4 + i], shared[2 * (k & 1u) + i]))
+              << "k0 " << k0 << " n " << n << " sample " << k;
+        if (k % kGaussMarkovEvery == 0) {
+          const auto [g0, g1] = chunk.gauss_markov(j);
+          const auto w0 = normals4<Batch>(seed, k, 2, lanes), w1 = normals4<Batch>(seed, k, 3, lanes);
+          for (std::size_t i = 0; i < 4; ++i) {
+            EXPECT_TRUE(same(g0[i], w0[i])) << "k0 " << k0 << " n " << n << " Gauss-Markov sample " << k;
+            EXPECT_TRUE(same(g1[i], w1[i])) << "k0 " << k0 << " n " << n << " Gauss-Markov sample " << k;
+          }
+        }
+      }
+    }
 }
 
 // Every lane of a batch equals the scalar model for its vehicle, bit for bit, over a tactical grade's
