@@ -27,8 +27,10 @@
 #include <string>
 #include <string_view>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
+#include "divider_probe.hpp"
 #include "eigen_seed.hpp"
 #include "io_bench.hpp"
 #include "limits.hpp"
@@ -37,6 +39,7 @@
 #include "strapbench/kernels/catalogue.hpp"
 #include "strapbench/montecarlo/driver.hpp"
 #include "strapbench/sensors/grades.hpp"
+#include "strapbench/validate/bench_json.hpp"
 #include "targets.hpp"
 #include "workload.hpp"
 
@@ -262,6 +265,50 @@ void bm_batch(benchmark::State& st, std::size_t n, Order order, int threads, OpC
   set_counters(st, double(n * kEpochs), ops, bytes_per_vstep(order, K::kSamples), b.thread_count());
 }
 
+/// The divider experiment's pack loop (VehicleBatch's, for Batch only): every pack through the block's
+/// epochs, vehicle-major. Flattened as the engine's is.
+template <class K, class P>
+STRAPBENCH_FLATTEN void probe_packs(double* s, std::size_t stride, std::size_t np, const IncrementBlock& in) {
+  const auto load = [](auto& x, const double* base, std::size_t pitch) {
+    std::size_t j = 0;
+    x.for_each_field([&](P& v) { v = P(Batch::load_aligned(base + pitch * j++)); });
+  };
+  NavState<P> x;
+  std::array<Increment<P>, K::kSamples> m;
+  for (std::size_t p = 0; p < np; ++p) {
+    double* base = s + p * batch::kPack;
+    load(x, base, stride);
+    const double* src = in.pack_samples(p, 0);
+    for (std::size_t e = 0; e < in.epochs(); ++e) {
+      for (int k = 0; k < K::kSamples; ++k, src += in.sample_pitch())
+        load(m[std::size_t(k)], src, batch::kPack);
+      K::template step<P>(x, std::span<const Increment<P>, K::kSamples>(m));
+    }
+    std::size_t j = 0;
+    x.for_each_field([&](P& v) { v.v.store_aligned(base + stride * j++); });
+  }
+}
+
+/// The divider experiment (divider_probe.hpp): kernel K's batched step on ProbeLane<kDiv, kSqrt>, one
+/// thread, vehicle-major: the same workload and pack order as bm_batch.
+template <class K, bool kDiv, bool kSqrt>
+void bm_divider_probe(benchmark::State& st, std::size_t n, OpCounts ops) {
+  const std::size_t stride = batch::row_stride(n), np = batch::packs_for(n);
+  const int fields = batch::field_count<NavState<double>>();
+  batch::AlignedDoubles init(std::size_t(fields) * stride), s;
+  for (std::size_t i = 0; i < stride; ++i)
+    batch::store_lane(vehicle_initial(i % n), init.data() + i, stride);
+  s = init;
+  const IncrementBlock& in = block_for(n, K::kSamples);
+  Restarts restarts(K::kSamples);
+  for (auto _ : st) {
+    restarts.tick(st, [&] { s = init; });
+    probe_packs<K, ProbeLane<kDiv, kSqrt>>(s.data(), stride, np, in);
+    benchmark::ClobberMemory();
+  }
+  set_counters(st, double(n * kEpochs), ops, bytes_per_vstep(Order::vehicle_major, K::kSamples), 1);
+}
+
 void bm_eigen_seed(benchmark::State& st, std::size_t n, OpCounts ops) {
   std::vector<baseline::EigenSeedState> init(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -430,6 +477,19 @@ void register_all(std::map<std::string, std::string>& context) {
           const bool preset = (n == 4096 && t == 1) || (seed && (n == 1 || n == 4096 || n == 1000000));
           add(name, preset, [n, order, t, ops](benchmark::State& st) { bm_batch<K>(st, n, order, t, ops); });
         }
+    if constexpr (std::is_same_v<K, SeedKernel> || std::is_same_v<K, Quat4> || std::is_same_v<K, Dcm4Exact>) {
+      // The divider experiment (issue 14): the kernel as it is, with divisions and/or square roots replaced
+      // by multiplications by estimates (divider_probe.hpp), interleaved by the caller.
+      const std::string base = "probe/" + kn + "/";
+      add(base + "exact/N:4096", false,
+          [ops](benchmark::State& st) { bm_divider_probe<K, false, false>(st, 4096, ops); });
+      add(base + "div_as_mul/N:4096", false,
+          [ops](benchmark::State& st) { bm_divider_probe<K, true, false>(st, 4096, ops); });
+      add(base + "sqrt_as_mul/N:4096", false,
+          [ops](benchmark::State& st) { bm_divider_probe<K, false, true>(st, 4096, ops); });
+      add(base + "both_as_mul/N:4096", false,
+          [ops](benchmark::State& st) { bm_divider_probe<K, true, true>(st, 4096, ops); });
+    }
     if (seed) {
       // The Monte Carlo (issue 15) against the engine alone: N = 10^4, one thread.
       for (const char* grade : {"", "tactical"})
@@ -539,7 +599,7 @@ int main(int argc, char** argv) {
   if (targets) {
     TargetReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
-    print_targets(reporter.medians());
+    print_targets(reporter.medians(), strapbench::validate::cpu_model());
   } else {
     benchmark::RunSpecifiedBenchmarks();
   }
