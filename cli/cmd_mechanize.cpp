@@ -1,8 +1,14 @@
 // strapbench mechanize: one catalogue kernel, scalar path, over an IMU file from an initial state.
+#include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
-#include <filesystem>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <span>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "args.hpp"
@@ -10,8 +16,9 @@
 #include "memory.hpp"
 #include "pole.hpp"
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/file_format.hpp"
 #include "strapbench/io/imu_file.hpp"
-#include "strapbench/io/large_buffer.hpp"
+#include "strapbench/io/imu_stream.hpp"
 #include "strapbench/io/nav_file.hpp"
 #include "strapbench/io/record_checks.hpp"
 #include "strapbench/io/text_table.hpp"
@@ -65,32 +72,152 @@ week [s]), lat, lon [deg], h [m], v_N, v_E, v_D [m/s], roll, pitch, yaw [deg], e
 reads back bit for bit.
 )";
 
-/// One warning for the updates whose rotation |ϕ| ≈ |ΣΔθ| over their samples exceeds the kernel's bound.
-void warn_beyond_validity(const std::vector<io::ImuRecord>& records,
-                          const std::vector<Increment<double>>& samples, const KernelInfo& info,
-                          std::size_t used, std::size_t skipped) {
-  const std::size_t n = std::size_t(info.samples);
-  std::size_t count = 0, first = 0;
-  double largest = 0.0;
-  for (std::size_t k = 0; k + n <= used; k += n) {
+/// The updates whose rotation |ϕ| ≈ |ΣΔθ| over their samples exceeds the kernel's bound, one at a time;
+/// one warning for them all at the end.
+class ValidityCount {
+ public:
+  explicit ValidityCount(const KernelInfo& info) : info_(info) {}
+  /// An update over `samples` (its N increments) ending at time t.
+  void operator()(std::span<const Increment<double>> samples, double t) {
     Vec3<double> phi = Vec3<double>::zero();
-    for (std::size_t j = k; j < k + n; ++j)
-      phi = phi + samples[j].dtheta;
+    for (const auto& x : samples)
+      phi = phi + x.dtheta;
     const double x = std::sqrt(norm2(phi));
-    if (x > info.max_phi) {
-      if (count++ == 0)
-        first = k + n - 1;
-      largest = std::max(largest, x);
+    if (x > info_.max_phi) {
+      if (count_++ == 0)
+        first_t_ = t;
+      largest_ = std::max(largest_, x);
     }
   }
-  if (count)
-    std::fprintf(
-        stderr,
-        "strapbench mechanize: warning: %zu of %zu update(s) rotate by more than %s's max|phi| = %g "
-        "rad (its algorithms' validity, `strapbench kernels`), the first at t = %.17g s, the largest "
-        "%.3g rad; the result is computed, its declared error orders do not hold there\n",
-        count, used / n, std::string(info.name).c_str(), info.max_phi, records[first + skipped].t, largest);
-}
+  void warn(std::size_t updates) const {
+    if (count_)
+      std::fprintf(
+          stderr,
+          "strapbench mechanize: warning: %zu of %zu update(s) rotate by more than %s's max|phi| = %g "
+          "rad (its algorithms' validity, `strapbench kernels`), the first at t = %.17g s, the largest "
+          "%.3g rad; the result is computed, its declared error orders do not hold there\n",
+          count_, updates, std::string(info_.name).c_str(), info_.max_phi, first_t_, largest_);
+  }
+
+ private:
+  const KernelInfo& info_;
+  std::size_t count_ = 0;
+  double first_t_ = 0, largest_ = 0;
+};
+
+/// Where the epochs go: a file written as they come, by a thread of its own (NavWriter: formatting the text
+/// costs about what reading and mechanizing do), its errors kept until the input is read and checked so
+/// that they are reported in the order of a run that writes at the end; or, to standard output and to a
+/// .npy file whose row count is not known in advance, memory, written at the end.
+class Output {
+ public:
+  Output(const std::optional<std::string>& out, io::FileFormat format, const io::GpsClock& clock,
+         std::optional<std::size_t> rows)
+      : out_(out), format_(format), clock_(clock), memory_(!out || (format == io::FileFormat::npy && !rows)) {
+    if (memory_)
+      return;
+    try {
+      writer_.emplace(*out, format, clock, rows.value_or(0));
+    } catch (const io::InputError& e) {
+      error_ = e.what();
+      return;
+    }
+    thread_ = std::thread([this] { drain(); });
+  }
+  Output(const Output&) = delete;
+  Output& operator=(const Output&) = delete;
+  ~Output() { stop(); }  // on an error: the thread joined, then the temporary removed with writer_
+
+  /// Takes the epochs (`epochs` is left empty, with room for the next chunk's).
+  void write(std::vector<io::NavRecord>& epochs) {
+    if (memory_) {
+      kept_.insert(kept_.end(), epochs.begin(), epochs.end());
+      epochs.clear();
+      return;
+    }
+    if (!thread_.joinable()) {
+      epochs.clear();
+      return;  // the file could not be created: error_ says why
+    }
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return queue_.size() < kQueued; });
+    queue_.push_back(std::move(epochs));
+    epochs.clear();
+    if (!free_.empty()) {  // a written chunk's storage (fresh memory costs a page fault per 4 KiB)
+      epochs = std::move(free_.back());
+      free_.pop_back();
+    }
+    changed_.notify_all();
+  }
+  /// The file into place, or the epochs written: InputError as write_nav_file's.
+  void finish() {
+    stop();
+    if (!error_.empty())
+      throw io::InputError(error_);
+    if (!memory_)
+      writer_->commit();
+    else if (out_)
+      io::write_nav_file(*out_, kept_, format_, clock_);
+    else
+      std::fputs(io::format_nav(kept_, format_, clock_).c_str(), stdout);
+  }
+
+ private:
+  static constexpr std::size_t kQueued = 2;  ///< chunks waiting to be written, at most
+
+  /// The writing thread: the queue's chunks in order, until stop(); after an error it only empties it.
+  void drain() {
+    std::vector<io::NavRecord> chunk;
+    for (;;) {
+      {
+        std::unique_lock lock(mutex_);
+        if (chunk.capacity() > 0) {
+          chunk.clear();
+          free_.push_back(std::move(chunk));
+          chunk = {};
+        }
+        changed_.wait(lock, [&] { return !queue_.empty() || closed_; });
+        if (queue_.empty())
+          return;
+        chunk = std::move(queue_.front());
+        queue_.pop_front();
+        changed_.notify_all();
+      }
+      if (failed_)
+        continue;
+      try {
+        writer_->write(chunk);
+      } catch (const io::InputError& e) {
+        error_ = e.what(), failed_ = true;
+      }
+    }
+  }
+  void stop() {
+    if (!thread_.joinable())
+      return;
+    {
+      std::lock_guard lock(mutex_);
+      closed_ = true;
+    }
+    changed_.notify_all();
+    thread_.join();
+  }
+
+  std::optional<std::string> out_;
+  io::FileFormat format_;
+  const io::GpsClock& clock_;
+  bool memory_;
+  std::optional<io::NavWriter> writer_;
+  std::string error_;  ///< the first error of the file (the thread's until it is joined)
+  bool failed_ = false;
+  std::vector<io::NavRecord> kept_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::vector<io::NavRecord>> queue_;
+  std::vector<std::vector<io::NavRecord>> free_;  ///< written chunks, for the next
+  bool closed_ = false;
+  std::thread thread_;
+};
 }  // namespace
 
 int cmd_mechanize(int argc, char** argv, int first) {
@@ -141,61 +268,95 @@ int cmd_mechanize(int argc, char** argv, int first) {
   read.max_rate_rad_s = max_rate_dps * M_PI / 180.0;
   read.max_accel_mps2 = max_accel;
   read.first_is_history = history;
-  // Memory before reading: per sample its record, increment, output record and output text (~250 B),
-  // and the file's bytes.
+  // Memory before reading: the file is read a chunk at a time (io::ImuStream), so per sample only its time
+  // and line (the gap check) and, where the epochs are kept until the end (standard output, a .npy file
+  // from text), its share of an output record and text (~250 B).
+  const bool npy_in = io::format_of(imu_path) == io::FileFormat::npy;
+  const bool kept = !out || (out_format == io::FileFormat::npy && !npy_in);
   {
-    std::error_code ec;
-    const double bytes = double(std::filesystem::file_size(imu_path, ec));
     const double lines = double(count_lines(imu_path));
-    const double per_sample = double(sizeof(io::ImuRecord) + sizeof(Increment<double>)) +
-                              (double(sizeof(io::NavRecord)) + 250.0) / info.samples;
-    require_memory("--imu " + imu_path, (ec ? 0.0 : bytes) + lines * per_sample,
+    const double per_sample =
+        2.0 * sizeof(double) + (kept ? (double(sizeof(io::NavRecord)) + 250.0) / info.samples : 0.0);
+    require_memory("--imu " + imu_path, 3.0 * double(io::ImuStream::kChunkBytes) + lines * per_sample,
                    std::to_string(std::size_t(lines)) + " samples, " + std::to_string(int(per_sample)) +
-                       " B each, and the file",
+                       " B each, and the buffers",
                    limit, "split the file");
   }
-  const auto records = io::read_imu_file(imu_path, read);
-  io::ImuWithHistory in;
-  if (history)
-    in = io::split_history(records, init.t, imu_path);
-  else
-    in.samples = io::to_increments(records, init.t);
-  const auto& samples = in.samples;
-  const std::size_t skipped = history ? 1 : 0;  // records before samples[0]
-
-  std::vector<io::NavRecord> epochs;
-  io::reserve_large(epochs, samples.size() / std::size_t(find_kernel_info(kernel)->samples) + 1);
-  epochs.push_back(init);
-  std::size_t used = 0;
+  io::ImuStream imu(imu_path, read);
+  const std::size_t N = std::size_t(info.samples);
+  // Room for a chunk's samples and epochs from the start: the buffers are reused, never regrown.
+  constexpr std::size_t kChunkSamples = io::ImuStream::kChunkBytes / sizeof(io::ImuRecord) + 64;
+  const std::size_t skipped = history ? 1 : 0;  // records before the first sample
+  // The epochs a .npy IMU file gives when it is read through: its header states them.
+  const std::optional<std::size_t> epochs =
+      imu.rows() ? std::optional<std::size_t>(1 + (std::max(*imu.rows(), skipped) - skipped) / N)
+                 : std::nullopt;
+  Output output(out, out_format, clock, epochs);
+  ValidityCount validity(info);
+  PoleTrackScan pole(info, imu_path);
+  std::string nonfinite;
+  std::size_t epoch = 0, samples_read = 0, used = 0;
+  std::vector<io::NavRecord> chunk{init};
+  const auto emit = [&] {  // the epochs of a chunk: checked, then written
+    for (const io::NavRecord& e : chunk) {
+      pole(epoch, e);
+      if (nonfinite.empty())
+        nonfinite = io::nonfinite_epoch_problem(e, epoch, info.samples, imu_path);
+      ++epoch;
+    }
+    output.write(chunk);
+  };
+  emit();
   with_kernel(kernel, [&]<class K>() {
     NavState<double> s = io::to_state(init);
-    if (history) {
-      s.dtheta_prev = in.previous.dtheta;
-      s.dvel_prev = in.previous.dvel;
-      s.dt_prev = in.previous.dt;
+    std::vector<Increment<double>> samples;  // a chunk's, after the previous chunk's unused tail
+    std::vector<double> times;               // their records' times
+    samples.reserve(kChunkSamples), times.reserve(kChunkSamples), chunk.reserve(kChunkSamples);
+    bool history_pending = history, history_dt_pending = history;
+    double t_prev = init.t, t_history = init.t;
+    for (std::span<const io::ImuRecord> records; !(records = imu.next()).empty();) {
+      for (const io::ImuRecord& r : records) {
+        if (history_pending) {  // the record at t0: the previous sample of the first update
+          s.dtheta_prev = r.dtheta, s.dvel_prev = r.dvel, t_history = r.t;
+          history_pending = false;
+          continue;
+        }
+        if (history_dt_pending) {  // its interval: the first one, its own began before the file
+          s.dt_prev = r.t - t_history;
+          history_dt_pending = false;
+        }
+        samples.push_back({r.dtheta, r.dvel, r.t - t_prev});
+        times.push_back(r.t);
+        t_prev = r.t;
+      }
+      const std::size_t n = mechanize<K>(s, samples, [&](std::size_t last, const NavState<double>& st) {
+        validity(std::span(samples).subspan(last + 1 - N, N), times[last]);
+        chunk.push_back(io::to_record(times[last], st));
+      });
+      used += n;
+      emit();
+      samples.erase(samples.begin(), samples.begin() + std::ptrdiff_t(n));
+      times.erase(times.begin(), times.begin() + std::ptrdiff_t(n));
     }
-    used = mechanize<K>(s, samples, [&](std::size_t last, const NavState<double>& st) {
-      epochs.push_back(io::to_record(records[last + skipped].t, st));
-    });
+    samples_read = used + samples.size();
   });
-  warn_beyond_validity(records, samples, info, used, skipped);
-  if (used < samples.size())
+  if (history && samples_read == 0)
+    throw io::InputError(imu_path + ": only the history record at t0; no sample after it to mechanize");
+  validity.warn(used / N);
+  if (used < samples_read)
     std::fprintf(stderr,
                  "strapbench mechanize: note: the last %zu sample(s) of %s do not fill a %s update; unused\n",
-                 samples.size() - used, imu_path.c_str(), kernel.c_str());
-  if (const std::string why = pole_track_problem(epochs, info, imu_path); !why.empty()) {
-    std::fprintf(stderr, "strapbench mechanize: error: %s\n", why.c_str());
+                 samples_read - used, imu_path.c_str(), kernel.c_str());
+  if (!pole.problem().empty()) {
+    std::fprintf(stderr, "strapbench mechanize: error: %s\n", pole.problem().c_str());
     return 1;
   }
   // Checked inputs can still take a kernel where its arithmetic overflows: say where, write nothing.
-  if (const std::string why = io::nonfinite_track_problem(epochs, info.samples, imu_path); !why.empty()) {
-    std::fprintf(stderr, "strapbench mechanize: error: %s\n", why.c_str());
+  if (!nonfinite.empty()) {
+    std::fprintf(stderr, "strapbench mechanize: error: %s\n", nonfinite.c_str());
     return 1;
   }
-  if (out)
-    io::write_nav_file(*out, epochs, out_format, clock);
-  else
-    std::fputs(io::format_nav(epochs, out_format, clock).c_str(), stdout);
+  output.finish();
   return 0;
 }
 

@@ -1,6 +1,6 @@
 // Near the pole: a kernel that keeps NED is not run within its KernelInfo::pole_distance_m of the pole axis
-// (kernels/README.md, "Poles"). mechanize checks its whole track; mechanize and propagate refuse a start
-// there.
+// (kernels/README.md, "Poles"). mechanize checks its whole track (an epoch at a time); mechanize and
+// propagate refuse a start there.
 #pragma once
 
 #include <cmath>
@@ -42,30 +42,42 @@ inline void check_start_off_pole(const io::NavRecord& r, const KernelInfo& info,
   throw io::InputError(b);
 }
 
-/// The first epoch of a NED kernel's track within its pole distance, before any non-finite one (the
-/// non-finite check names that); empty when there is none. `source` names the IMU file.
-inline std::string pole_track_problem(const std::vector<io::NavRecord>& epochs, const KernelInfo& info,
-                                      const std::string& source) {
-  if (!(info.pole_distance_m > 0))
-    return {};  // pole-safe: nothing to look for
-  for (std::size_t k = 0; k < epochs.size(); ++k) {
-    const io::NavRecord& e = epochs[k];
-    if (!std::isfinite(pole_axis_distance(e)))
-      return {};
-    if (within_pole_bound(e, info)) {
-      char b[1024];
-      std::snprintf(
-          b, sizeof b,
-          "%s keeps its attitude and velocity in NED, singular at the pole: at epoch %zu (t = %.17g s, after "
-          "IMU sample %zu of %s) the vehicle is %.4g m from the pole axis (lat %.9g deg), within the "
-          "kernel's bound of %g m (`strapbench kernels`); seed-wander navigates over the pole; nothing "
-          "written",
-          std::string(info.name).c_str(), k, e.t, k * std::size_t(info.samples), source.c_str(),
-          pole_axis_distance(e), e.lat_deg, info.pole_distance_m);
-      return b;
+/// The pole check of a track an epoch at a time: the first epoch of a NED kernel's track within its pole
+/// distance, before any whose distance is non-finite (the non-finite check names that). `source` names the
+/// IMU file.
+class PoleTrackScan {
+ public:
+  PoleTrackScan(const KernelInfo& info, const std::string& source)
+      : info_(info), source_(source), done_(!(info.pole_distance_m > 0)) {}  // pole-safe: nothing to look for
+  /// Epoch k of the track (the initial state is epoch 0), in order.
+  void operator()(std::size_t k, const io::NavRecord& e) {
+    if (done_)
+      return;
+    if (!std::isfinite(pole_axis_distance(e))) {
+      done_ = true;
+      return;
     }
+    if (!within_pole_bound(e, info_))
+      return;
+    done_ = true;
+    char b[1024];
+    std::snprintf(
+        b, sizeof b,
+        "%s keeps its attitude and velocity in NED, singular at the pole: at epoch %zu (t = %.17g s, after "
+        "IMU sample %zu of %s) the vehicle is %.4g m from the pole axis (lat %.9g deg), within the "
+        "kernel's bound of %g m (`strapbench kernels`); seed-wander navigates over the pole; nothing "
+        "written",
+        std::string(info_.name).c_str(), k, e.t, k * std::size_t(info_.samples), source_.c_str(),
+        pole_axis_distance(e), e.lat_deg, info_.pole_distance_m);
+    problem_ = b;
   }
-  return {};
-}
+  /// The message, or empty when no epoch so far came within the bound.
+  const std::string& problem() const { return problem_; }
+
+ private:
+  const KernelInfo& info_;
+  std::string source_, problem_;
+  bool done_;
+};
 
 }  // namespace strapbench::cli

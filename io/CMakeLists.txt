@@ -1,6 +1,6 @@
 # strapbench::io — the readers and writers of strapbench's files (IMU increments, navigation epochs), text
 # or .npy; one of each, shared by every command. Errors name file, line and field (io/README.md).
-add_library(strapbench_io STATIC src/text_table.cpp src/imu_file.cpp src/nav_file.cpp src/atomic_file.cpp
+add_library(strapbench_io STATIC src/text_table.cpp src/imu_file.cpp src/imu_stream.cpp src/nav_file.cpp src/atomic_file.cpp
                           src/large_buffer.cpp src/number_text.cpp src/npy.cpp src/file_format.cpp
                           src/record_checks.cpp src/write_rows.cpp
                           src/gps_time.cpp)

@@ -26,6 +26,11 @@ strapbench_add_test(NAME kf_gins_cli_test SOURCES kf_gins_cli_test.cpp LIBS stra
 target_compile_definitions(kf_gins_cli_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
 add_dependencies(kf_gins_cli_test strapbench)
 
+strapbench_add_test(NAME mechanize_chunks_test SOURCES mechanize_chunks_test.cpp LIBS strapbench::io
+                    strapbench::kernels LABELS unit)
+target_compile_definitions(mechanize_chunks_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
+add_dependencies(mechanize_chunks_test strapbench)
+
 strapbench_add_test(NAME propagate_test SOURCES propagate_test.cpp LIBS strapbench::io strapbench::kernels LABELS unit)
 target_compile_definitions(propagate_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
 add_dependencies(propagate_test strapbench)

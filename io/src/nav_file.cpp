@@ -309,18 +309,23 @@ void check_plausible(const NavRecord& r, const std::string& what, const StateBou
 }
 
 namespace {
-/// The records as 11 columns (week, seconds of week through `clock`, then the nine); `what` names the
-/// destination in an error.
-std::vector<double> gps_rows(const std::vector<NavRecord>& records, const GpsClock& clock,
-                             const std::string& what) {
-  std::vector<double> rows;
-  reserve_large(rows, records.size() * kGpsColumns);
+/// The records as 11 columns (week, seconds of week through `clock`, then the nine), appended to `rows`;
+/// `what` names the destination in an error.
+void append_gps_rows(std::vector<double>& rows, std::span<const NavRecord> records, const GpsClock& clock,
+                     const std::string& what) {
   for (const NavRecord& r : records) {
     const GpsTime g = clock.to_gps(r.t, what);
     rows.push_back(double(g.week));
     rows.push_back(g.sow);
     rows.insert(rows.end(), &r.lat_deg, &r.lat_deg + (kNavColumns - 1));
   }
+}
+
+std::vector<double> gps_rows(const std::vector<NavRecord>& records, const GpsClock& clock,
+                             const std::string& what) {
+  std::vector<double> rows;
+  reserve_large(rows, records.size() * kGpsColumns);
+  append_gps_rows(rows, records, clock, what);
   return rows;
 }
 }  // namespace
@@ -348,6 +353,41 @@ void write_nav_file(const std::string& path, const std::vector<NavRecord>& recor
     return write_nav_file(path, records);
   const std::vector<double> rows = gps_rows(records, clock, path);
   detail::write_rows(path, kGpsHeader, rows.data(), records.size(), kGpsColumns);
+}
+
+NavWriter::NavWriter(const std::string& path, FileFormat format, const GpsClock& clock, std::size_t rows)
+    : out_((check_format_path(format, path, path), path)), format_(format), clock_(clock), rows_(rows) {
+  if (format_ == FileFormat::npy) {
+    const std::string h = npy_header(rows_, kNavColumns);
+    out_.write(h.data(), h.size());
+  } else {
+    const std::string_view header = format_ == FileFormat::kf_gins ? kGpsHeader : kNavHeader;
+    out_.write(header.data(), header.size());
+  }
+}
+
+void NavWriter::write(std::span<const NavRecord> epochs) {
+  written_ += epochs.size();
+  if (format_ == FileFormat::npy) {
+    out_.write(reinterpret_cast<const char*>(epochs.data()), epochs.size() * sizeof(NavRecord));
+    return;
+  }
+  const double* rows = reinterpret_cast<const double*>(epochs.data());
+  std::size_t cols = kNavColumns;
+  if (format_ == FileFormat::kf_gins) {
+    gps_.clear();
+    append_gps_rows(gps_, epochs, clock_, out_.path());
+    rows = gps_.data(), cols = kGpsColumns;
+  }
+  text_.resize(std::max(text_.size(), epochs.size() * cols * (kMaxDoubleChars + 1)));
+  out_.write(text_.data(), format_rows(text_.data(), rows, 0, epochs.size(), cols));
+}
+
+void NavWriter::commit() {
+  if (format_ == FileFormat::npy && written_ != rows_)
+    throw std::logic_error("NavWriter: " + std::to_string(written_) + " rows written to " + out_.path() +
+                           ", its header says " + std::to_string(rows_));
+  out_.commit();
 }
 
 }  // namespace strapbench::io

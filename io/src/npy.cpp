@@ -170,12 +170,8 @@ NpyShape parse_npy_header(std::string_view b, const std::string& path, std::size
   return {d.shape[0], d.shape[1]};
 }
 
-namespace {
-
-/// The rows to read of a file whose data after the header hold `have` bytes: the size its shape announces,
-/// exactly, unless only the first `max_rows` (> 0) are wanted.
-std::size_t rows_to_read(const NpyShape& shape, std::size_t have, std::size_t cols, std::size_t max_rows,
-                         const std::string& path) {
+std::size_t npy_rows_to_read(const NpyShape& shape, std::size_t have, std::size_t cols, std::size_t max_rows,
+                             const std::string& path) {
   if (shape.rows > (std::size_t(-1) / 8) / cols)
     fail(path, "shape too large");
   const std::size_t want = shape.rows * cols * sizeof(double);
@@ -190,8 +186,6 @@ std::size_t rows_to_read(const NpyShape& shape, std::size_t have, std::size_t co
   return rows;
 }
 
-}  // namespace
-
 std::size_t read_npy(const std::string& path, std::size_t cols,
                      const std::function<double*(std::size_t)>& storage, std::size_t max_rows) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
@@ -204,7 +198,7 @@ std::size_t read_npy(const std::string& path, std::size_t cols,
   struct stat st {};
   if (fstat(fileno(f.get()), &st) != 0 || !S_ISREG(st.st_mode))
     fail(path, "not a regular file");
-  const std::size_t rows = rows_to_read(shape, std::size_t(st.st_size) - offset, cols, max_rows, path);
+  const std::size_t rows = npy_rows_to_read(shape, std::size_t(st.st_size) - offset, cols, max_rows, path);
   const std::size_t read_bytes = rows * cols * sizeof(double);
   double* out = storage(rows);
   if (read_bytes == 0)
@@ -219,7 +213,7 @@ std::size_t parse_npy(std::string_view bytes, const std::string& path, std::size
                       const std::function<double*(std::size_t)>& storage, std::size_t max_rows) {
   std::size_t offset = 0;
   const NpyShape shape = parse_npy_header(bytes.substr(0, kHeadBytes), path, cols, offset);
-  const std::size_t rows = rows_to_read(shape, bytes.size() - offset, cols, max_rows, path);
+  const std::size_t rows = npy_rows_to_read(shape, bytes.size() - offset, cols, max_rows, path);
   double* out = storage(rows);
   if (rows > 0)
     std::memcpy(out, bytes.data() + offset, rows * cols * sizeof(double));

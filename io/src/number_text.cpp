@@ -15,7 +15,8 @@ void reserve_large(std::string& s, std::size_t n) {
   advise_huge_pages(s.data(), s.capacity());
 }
 
-/// Formats rows [first, last) into `buf` (room for them all); returns the bytes written.
+}  // namespace
+
 std::size_t format_rows(char* buf, const double* data, std::size_t first, std::size_t last,
                         std::size_t cols) {
   char* p = buf;
@@ -28,8 +29,6 @@ std::size_t format_rows(char* buf, const double* data, std::size_t first, std::s
   }
   return std::size_t(p - buf);
 }
-
-}  // namespace
 
 std::string format_table(std::string_view header, const double* data, std::size_t rows, std::size_t cols) {
   std::string s;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/large_buffer.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 
 namespace strapbench::io {
@@ -106,16 +107,20 @@ std::optional<ImuProblem> ImuSampleChecks::operator()(const ImuRecord& r) {
   return std::nullopt;
 }
 
-std::optional<ImuGap> imu_gap_problem(std::span<const ImuRecord> records, double max_gap) {
+namespace {
+/// imu_gap_problem over n time tags, the i-th t(i).
+template <class Time>
+std::optional<ImuGap> gap_problem(std::size_t n, Time&& t, double max_gap) {
   // Gaps: an interval far longer than the typical one means lost samples, whose increments are missing
   // from the data; integrating across them silently would be wrong.
-  if (records.size() < 3)
+  if (n < 3)
     return std::nullopt;
-  std::vector<double> dts;
-  dts.reserve(records.size() - 1);
-  for (std::size_t i = 1; i < records.size(); ++i)
-    dts.push_back(records[i].t - records[i - 1].t);
-  std::vector<double> sorted = dts;
+  std::vector<double> dts, sorted;
+  reserve_large(dts, n - 1);
+  for (std::size_t i = 1; i < n; ++i)
+    dts.push_back(t(i) - t(i - 1));
+  reserve_large(sorted, n - 1);
+  sorted.assign(dts.begin(), dts.end());
   std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
   const double median = sorted[sorted.size() / 2];
   for (std::size_t i = 0; i < dts.size(); ++i)
@@ -123,10 +128,26 @@ std::optional<ImuGap> imu_gap_problem(std::span<const ImuRecord> records, double
       char buf[160];
       std::snprintf(buf, sizeof buf,
                     "field 1 (time): gap of %.6g s after t = %.17g, %.1f times the median interval", dts[i],
-                    records[i].t, dts[i] / median);
+                    t(i), dts[i] / median);
       return ImuGap{i + 1, buf};
     }
   return std::nullopt;
+}
+}  // namespace
+
+std::optional<ImuGap> imu_gap_problem(std::span<const ImuRecord> records, double max_gap) {
+  return gap_problem(
+      records.size(), [&](std::size_t i) { return records[i].t; }, max_gap);
+}
+
+std::optional<ImuGap> imu_gap_problem(std::span<const double> times, double max_gap) {
+  return gap_problem(
+      times.size(), [&](std::size_t i) { return times[i]; }, max_gap);
+}
+
+std::string imu_nonfinite_problem(const ImuRecord& r) {
+  const double values[7] = {r.t, r.dtheta.x, r.dtheta.y, r.dtheta.z, r.dvel.x, r.dvel.y, r.dvel.z};
+  return nonfinite_field(values, kImuNames);
 }
 
 std::string nav_record_problem(const NavRecord& r, int lat_field) {
@@ -142,8 +163,7 @@ void check_imu_records(std::span<const ImuRecord> records, const ImuReadOptions&
   ImuSampleChecks checks(opt);
   for (std::size_t i = 0; i < records.size(); ++i) {
     const ImuRecord& r = records[i];
-    const double values[7] = {r.t, r.dtheta.x, r.dtheta.y, r.dtheta.z, r.dvel.x, r.dvel.y, r.dvel.z};
-    if (const std::string why = nonfinite_field(values, kImuNames); !why.empty())
+    if (const std::string why = imu_nonfinite_problem(r); !why.empty())
       throw InputError(place(i) + ": " + why);
     if (const auto problem = checks(r))
       throw InputError(place(problem->index) + ": " + problem->reason);
@@ -177,25 +197,29 @@ void check_max_gap(double max_gap, const std::string& what) {
 
 std::string nonfinite_track_problem(std::span<const NavRecord> epochs, int samples_per_epoch,
                                     const std::string& source) {
-  for (std::size_t k = 0; k < epochs.size(); ++k) {
-    const NavRecord& e = epochs[k];
-    const double fields[] = {e.lat_deg, e.lon_deg,  e.h,         e.v_N,    e.v_E,
-                             e.v_D,     e.roll_deg, e.pitch_deg, e.yaw_deg};
-    const char* names[] = {"lat", "lon", "h", "vN", "vE", "vD", "roll", "pitch", "yaw"};
-    for (int f = 0; f < 9; ++f)
-      if (!std::isfinite(fields[f])) {
-        const char* format =
-            "the navigation went non-finite at epoch %zu (t = %.17g s, after IMU sample %zu of %s): %s = %g; "
-            "nothing written";
-        const std::size_t sample = k * std::size_t(samples_per_epoch);
-        std::string out(std::size_t(std::snprintf(nullptr, 0, format, k, e.t, sample, source.c_str(),
-                                                  names[f], fields[f])),
-                        '\0');
-        std::snprintf(out.data(), out.size() + 1, format, k, e.t, sample, source.c_str(), names[f],
-                      fields[f]);
-        return out;
-      }
-  }
+  for (std::size_t k = 0; k < epochs.size(); ++k)
+    if (std::string why = nonfinite_epoch_problem(epochs[k], k, samples_per_epoch, source); !why.empty())
+      return why;
+  return {};
+}
+
+std::string nonfinite_epoch_problem(const NavRecord& e, std::size_t k, int samples_per_epoch,
+                                    const std::string& source) {
+  const double fields[] = {e.lat_deg, e.lon_deg,  e.h,         e.v_N,    e.v_E,
+                           e.v_D,     e.roll_deg, e.pitch_deg, e.yaw_deg};
+  const char* names[] = {"lat", "lon", "h", "vN", "vE", "vD", "roll", "pitch", "yaw"};
+  for (int f = 0; f < 9; ++f)
+    if (!std::isfinite(fields[f])) {
+      const char* format =
+          "the navigation went non-finite at epoch %zu (t = %.17g s, after IMU sample %zu of %s): %s = %g; "
+          "nothing written";
+      const std::size_t sample = k * std::size_t(samples_per_epoch);
+      std::string out(
+          std::size_t(std::snprintf(nullptr, 0, format, k, e.t, sample, source.c_str(), names[f], fields[f])),
+          '\0');
+      std::snprintf(out.data(), out.size() + 1, format, k, e.t, sample, source.c_str(), names[f], fields[f]);
+      return out;
+    }
   return {};
 }
 

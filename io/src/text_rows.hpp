@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 namespace strapbench::io::detail {
@@ -28,10 +29,12 @@ bool parse_line(std::string_view line, const std::string& path, long line_no,
 /// "path: no data rows".
 [[noreturn]] void throw_no_rows(const std::string& path);
 
-/// Calls row(line_no, fields) for every data row of `text`; names.size() fields each. Returns the rows.
+/// Calls row(line_no, fields) for every data row of `text`, a piece of a file of whole lines (the last may
+/// lack its '\n') whose lines before it number `line` (advanced past the piece); names.size() fields each.
+/// Returns the rows; a piece without any is not an error.
 template <class Row>
-std::size_t for_each_row(std::string_view text, const std::string& path,
-                         std::span<const std::string_view> names, Row&& row) {
+std::size_t for_each_row_in(std::string_view text, const std::string& path,
+                            std::span<const std::string_view> names, Row&& row, long& line) {
   constexpr std::size_t kMaxCols = 16;
   const std::size_t cols = names.size();
   double small[kMaxCols];
@@ -39,7 +42,6 @@ std::size_t for_each_row(std::string_view text, const std::string& path,
   double* const v = cols > kMaxCols ? big.data() : small;
   const char* p = text.data();
   const char* const end = p + text.size();
-  long line = 0;
   std::size_t rows = 0;
   while (p < end) {
     ++line;
@@ -74,6 +76,16 @@ std::size_t for_each_row(std::string_view text, const std::string& path,
     }
     p = eol + 1;
   }
+  return rows;
+}
+
+/// Calls row(line_no, fields) for every data row of the whole text `text`. Returns the rows; none is an
+/// InputError ("path: no data rows").
+template <class Row>
+std::size_t for_each_row(std::string_view text, const std::string& path,
+                         std::span<const std::string_view> names, Row&& row) {
+  long line = 0;
+  const std::size_t rows = for_each_row_in(text, path, names, std::forward<Row>(row), line);
   if (rows == 0)
     throw_no_rows(path);
   return rows;

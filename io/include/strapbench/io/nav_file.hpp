@@ -7,10 +7,12 @@
 // 10 columns.
 #pragma once
 
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "strapbench/io/atomic_file.hpp"
 #include "strapbench/io/file_format.hpp"
 #include "strapbench/io/gps_time.hpp"
 #include "strapbench/nav/state.hpp"
@@ -81,5 +83,26 @@ void write_nav_file(const std::string& path, const std::vector<NavRecord>& recor
 /// The same in `format` (npy only to a `.npy` name, the others only to another: check_format_path).
 void write_nav_file(const std::string& path, const std::vector<NavRecord>& records, FileFormat format,
                     const GpsClock& clock);
+
+/// A navigation file written a chunk of epochs at a time, as write_nav_file writes the whole track (the
+/// same bytes), into `path.tmp`, renamed over `path` by commit() and removed if never committed.
+class NavWriter {
+ public:
+  /// `format` as write_nav_file's; `rows`: the epochs that will be written, which a .npy header states
+  /// before the data (the text formats ignore it). InputError as write_nav_file's.
+  NavWriter(const std::string& path, FileFormat format, const GpsClock& clock, std::size_t rows = 0);
+  /// Appends the epochs; InputError as write_nav_file's (a kf_gins time, a failed write).
+  void write(std::span<const NavRecord> epochs);
+  /// Renames the file into place; std::logic_error if a .npy file got other than `rows` epochs.
+  void commit();
+
+ private:
+  AtomicFile out_;
+  FileFormat format_;
+  const GpsClock& clock_;
+  std::size_t rows_, written_ = 0;
+  std::vector<double> gps_;
+  std::vector<char> text_;
+};
 
 }  // namespace strapbench::io

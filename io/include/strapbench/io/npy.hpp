@@ -26,6 +26,12 @@ std::string npy_header(std::size_t rows, std::size_t cols);
 NpyShape parse_npy_header(std::string_view bytes, const std::string& path, std::size_t cols,
                           std::size_t& data_offset);
 
+/// The rows to read of a file whose data after the header hold `have` bytes: the rows its shape announces,
+/// whose bytes must be exactly `have`, unless only the first `max_rows` (> 0) are wanted (the data may then
+/// be longer). InputError "path: truncated: ..." or "path: N bytes after the data ..." else.
+std::size_t npy_rows_to_read(const NpyShape& shape, std::size_t have, std::size_t cols, std::size_t max_rows,
+                             const std::string& path);
+
 /// Reads a matrix of `cols` columns: checks the header, calls `storage(rows)` for room for rows × cols
 /// doubles and reads the data into it in one read; a file shorter or longer than its shape is an error.
 /// `max_rows` > 0 reads only the first rows (the data may then be longer). Returns the rows read.

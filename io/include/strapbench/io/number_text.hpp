@@ -19,6 +19,11 @@ inline char* format_shortest(char* p, double x) {
   return std::to_chars(p, p + kMaxDoubleChars, x).ptr;
 }
 
+/// Formats rows [first, last) of row-major `data` (`cols` numbers a row, separated by spaces, each row
+/// ended by '\n') into `buf`, which has room for (last − first)·cols·(kMaxDoubleChars + 1) bytes; returns
+/// the bytes written.
+std::size_t format_rows(char* buf, const double* data, std::size_t first, std::size_t last, std::size_t cols);
+
 /// `header` (a comment line with its '\n'), then `rows` lines of `cols` numbers separated by spaces, from
 /// row-major `data`.
 std::string format_table(std::string_view header, const double* data, std::size_t rows, std::size_t cols);

@@ -53,6 +53,11 @@ struct ImuGap {
   std::string reason;
 };
 std::optional<ImuGap> imu_gap_problem(std::span<const ImuRecord> records, double max_gap);
+/// The same over the records' time tags alone.
+std::optional<ImuGap> imu_gap_problem(std::span<const double> times, double max_gap);
+
+/// "field 2 (dtheta_x): 'nan' is not finite" for a record's first non-finite field, or empty.
+std::string imu_nonfinite_problem(const ImuRecord& r);
 
 /// Why a navigation record is refused as data: latitude outside [−90, 90] deg. `lat_field`: the latitude's
 /// column in the file (2, or 3 in the 11-column layout).
@@ -79,6 +84,9 @@ void check_max_gap(double max_gap, const std::string& what);
 /// went non-finite at epoch k (t = …, after IMU sample … of `source`): lat = nan; nothing written"), or
 /// empty. `samples_per_epoch`: the kernel's N.
 std::string nonfinite_track_problem(std::span<const NavRecord> epochs, int samples_per_epoch,
+                                    const std::string& source);
+/// The same of epoch `k` of a track alone (the track's problem is its first epoch's).
+std::string nonfinite_epoch_problem(const NavRecord& e, std::size_t k, int samples_per_epoch,
                                     const std::string& source);
 
 }  // namespace strapbench::io
