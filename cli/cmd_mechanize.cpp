@@ -105,49 +105,61 @@ class ValidityCount {
   double first_t_ = 0, largest_ = 0;
 };
 
-/// Where the epochs go: a file written as they come, by a thread of its own (NavWriter: formatting the text
-/// costs about what reading and mechanizing do), its errors kept until the input is read and checked so
-/// that they are reported in the order of a run that writes at the end; or, to standard output and to a
-/// .npy file whose row count is not known in advance, memory, written at the end.
-class Output {
+/// The epochs after the kernel: each converted to its record, checked (the pole scan, the first non-finite
+/// epoch) and written. To a file, by a thread of its own as they come (converting and formatting cost about
+/// what reading and mechanizing do), through NavWriter, whose errors are kept until the input is read and
+/// checked so that they are reported in the order of a run that writes at the end; to standard output and
+/// to a .npy file whose row count is not known in advance, in memory, written at the end.
+class Track {
  public:
-  Output(const std::optional<std::string>& out, io::FileFormat format, const io::GpsClock& clock,
-         std::optional<std::size_t> rows)
-      : out_(out), format_(format), clock_(clock), memory_(!out || (format == io::FileFormat::npy && !rows)) {
-    if (memory_)
-      return;
-    try {
-      writer_.emplace(*out, format, clock, rows.value_or(0));
-    } catch (const io::InputError& e) {
-      error_ = e.what();
-      return;
+  Track(const io::NavRecord& init, const KernelInfo& info, const std::string& imu_path,
+        const std::optional<std::string>& out, io::FileFormat format, const io::GpsClock& clock,
+        std::optional<std::size_t> rows)
+      : info_(info),
+        source_(imu_path),
+        pole_(info, imu_path),
+        out_(out),
+        format_(format),
+        clock_(clock),
+        memory_(!out || (format == io::FileFormat::npy && !rows)) {
+    if (!memory_) {
+      try {
+        writer_.emplace(*out, format, clock, rows.value_or(0));
+      } catch (const io::InputError& e) {
+        error_ = e.what(), failed_ = true;
+      }
     }
-    thread_ = std::thread([this] { drain(); });
+    records_.push_back(init);
+    take(records_);
+    if (!memory_)
+      thread_ = std::thread([this] { drain(); });
   }
-  Output(const Output&) = delete;
-  Output& operator=(const Output&) = delete;
-  ~Output() { stop(); }  // on an error: the thread joined, then the temporary removed with writer_
+  Track(const Track&) = delete;
+  Track& operator=(const Track&) = delete;
+  ~Track() { stop(); }  // on an error: the thread joined, then the temporary removed with writer_
 
-  /// Takes the epochs (`epochs` is left empty, with room for the next chunk's).
-  void write(std::vector<io::NavRecord>& epochs) {
+  /// Takes the next epochs (`epochs` is left empty, with room for the next chunk's).
+  void add(std::vector<io::NavParts>& epochs) {
     if (memory_) {
-      kept_.insert(kept_.end(), epochs.begin(), epochs.end());
+      convert(epochs);
       epochs.clear();
       return;
-    }
-    if (!thread_.joinable()) {
-      epochs.clear();
-      return;  // the file could not be created: error_ says why
     }
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return queue_.size() < kQueued; });
     queue_.push_back(std::move(epochs));
     epochs.clear();
-    if (!free_.empty()) {  // a written chunk's storage (fresh memory costs a page fault per 4 KiB)
+    if (!free_.empty()) {  // a converted chunk's storage (fresh memory costs a page fault per 4 KiB)
       epochs = std::move(free_.back());
       free_.pop_back();
     }
     changed_.notify_all();
+  }
+  /// Waits for the epochs to be checked and written (the file not yet in place); then the first problem of
+  /// the track, as mechanize reports it (exit 1), or empty.
+  std::string problem() {
+    stop();
+    return !pole_.problem().empty() ? pole_.problem() : nonfinite_;
   }
   /// The file into place, or the epochs written: InputError as write_nav_file's.
   void finish() {
@@ -157,17 +169,42 @@ class Output {
     if (!memory_)
       writer_->commit();
     else if (out_)
-      io::write_nav_file(*out_, kept_, format_, clock_);
+      io::write_nav_file(*out_, records_, format_, clock_);
     else
-      std::fputs(io::format_nav(kept_, format_, clock_).c_str(), stdout);
+      std::fputs(io::format_nav(records_, format_, clock_).c_str(), stdout);
   }
 
  private:
-  static constexpr std::size_t kQueued = 2;  ///< chunks waiting to be written, at most
+  static constexpr std::size_t kQueued = 2;  ///< chunks waiting, at most
 
-  /// The writing thread: the queue's chunks in order, until stop(); after an error it only empties it.
+  /// Records of the epochs: in memory kept, else written and dropped.
+  void convert(const std::vector<io::NavParts>& epochs) {
+    const std::size_t first = memory_ ? records_.size() : 0;
+    if (!memory_)
+      records_.clear();
+    for (const io::NavParts& e : epochs)
+      records_.push_back(io::to_record(e));
+    take(std::span(records_).subspan(first));
+  }
+  /// The checks of records, then (to a file) their writing.
+  void take(std::span<const io::NavRecord> records) {
+    for (const io::NavRecord& e : records) {
+      pole_(epoch_, e);
+      if (nonfinite_.empty())
+        nonfinite_ = io::nonfinite_epoch_problem(e, epoch_, info_.samples, source_);
+      ++epoch_;
+    }
+    if (memory_ || failed_)
+      return;
+    try {
+      writer_->write(records);
+    } catch (const io::InputError& e) {
+      error_ = e.what(), failed_ = true;
+    }
+  }
+  /// The writing thread: the queue's chunks in order, until stop().
   void drain() {
-    std::vector<io::NavRecord> chunk;
+    std::vector<io::NavParts> chunk;
     for (;;) {
       {
         std::unique_lock lock(mutex_);
@@ -183,13 +220,7 @@ class Output {
         queue_.pop_front();
         changed_.notify_all();
       }
-      if (failed_)
-        continue;
-      try {
-        writer_->write(chunk);
-      } catch (const io::InputError& e) {
-        error_ = e.what(), failed_ = true;
-      }
+      convert(chunk);
     }
   }
   void stop() {
@@ -203,18 +234,25 @@ class Output {
     thread_.join();
   }
 
+  // The thread's alone until it is joined: the checks, the records, the writer and its error.
+  const KernelInfo& info_;
+  std::string source_;
+  PoleTrackScan pole_;
+  std::string nonfinite_;
+  std::size_t epoch_ = 0;
   std::optional<std::string> out_;
   io::FileFormat format_;
   const io::GpsClock& clock_;
   bool memory_;
   std::optional<io::NavWriter> writer_;
-  std::string error_;  ///< the first error of the file (the thread's until it is joined)
+  std::string error_;  ///< the file's first error
   bool failed_ = false;
-  std::vector<io::NavRecord> kept_;
+  std::vector<io::NavRecord> records_;  ///< in memory all, else the chunk being written
+  // Shared, under mutex_.
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<std::vector<io::NavRecord>> queue_;
-  std::vector<std::vector<io::NavRecord>> free_;  ///< written chunks, for the next
+  std::deque<std::vector<io::NavParts>> queue_;
+  std::vector<std::vector<io::NavParts>> free_;  ///< converted chunks' storage, for the next
   bool closed_ = false;
   std::thread thread_;
 };
@@ -291,22 +329,10 @@ int cmd_mechanize(int argc, char** argv, int first) {
   const std::optional<std::size_t> epochs =
       imu.rows() ? std::optional<std::size_t>(1 + (std::max(*imu.rows(), skipped) - skipped) / N)
                  : std::nullopt;
-  Output output(out, out_format, clock, epochs);
+  Track track(init, info, imu_path, out, out_format, clock, epochs);
   ValidityCount validity(info);
-  PoleTrackScan pole(info, imu_path);
-  std::string nonfinite;
-  std::size_t epoch = 0, samples_read = 0, used = 0;
-  std::vector<io::NavRecord> chunk{init};
-  const auto emit = [&] {  // the epochs of a chunk: checked, then written
-    for (const io::NavRecord& e : chunk) {
-      pole(epoch, e);
-      if (nonfinite.empty())
-        nonfinite = io::nonfinite_epoch_problem(e, epoch, info.samples, imu_path);
-      ++epoch;
-    }
-    output.write(chunk);
-  };
-  emit();
+  std::size_t samples_read = 0, used = 0;
+  std::vector<io::NavParts> chunk;
   with_kernel(kernel, [&]<class K>() {
     NavState<double> s = io::to_state(init);
     std::vector<Increment<double>> samples;  // a chunk's, after the previous chunk's unused tail
@@ -331,10 +357,10 @@ int cmd_mechanize(int argc, char** argv, int first) {
       }
       const std::size_t n = mechanize<K>(s, samples, [&](std::size_t last, const NavState<double>& st) {
         validity(std::span(samples).subspan(last + 1 - N, N), times[last]);
-        chunk.push_back(io::to_record(times[last], st));
+        chunk.push_back(io::nav_parts(times[last], st));
       });
       used += n;
-      emit();
+      track.add(chunk);
       samples.erase(samples.begin(), samples.begin() + std::ptrdiff_t(n));
       times.erase(times.begin(), times.begin() + std::ptrdiff_t(n));
     }
@@ -347,16 +373,13 @@ int cmd_mechanize(int argc, char** argv, int first) {
     std::fprintf(stderr,
                  "strapbench mechanize: note: the last %zu sample(s) of %s do not fill a %s update; unused\n",
                  samples_read - used, imu_path.c_str(), kernel.c_str());
-  if (!pole.problem().empty()) {
-    std::fprintf(stderr, "strapbench mechanize: error: %s\n", pole.problem().c_str());
+  // A NED kernel near the pole, or checked inputs that still take a kernel where its arithmetic overflows:
+  // say where, write nothing.
+  if (const std::string why = track.problem(); !why.empty()) {
+    std::fprintf(stderr, "strapbench mechanize: error: %s\n", why.c_str());
     return 1;
   }
-  // Checked inputs can still take a kernel where its arithmetic overflows: say where, write nothing.
-  if (!nonfinite.empty()) {
-    std::fprintf(stderr, "strapbench mechanize: error: %s\n", nonfinite.c_str());
-    return 1;
-  }
-  output.finish();
+  track.finish();
   return 0;
 }
 

@@ -228,10 +228,14 @@ NavRecord parse_first_nav_record(std::string_view text, const std::string& name)
   return parse_nav_text(end ? text.substr(0, end) : text, name).front();
 }
 
-NavRecord to_record(double t, const NavState<double>& s) {
+NavRecord to_record(const NavParts& s) {
   const Euler<double> e = euler_from_quat(s.q_bn);
-  return {t,       s.lat / kDeg,  s.lon / kDeg,   s.h,         s.v_n.x, s.v_n.y,
+  return {s.t,     s.lat / kDeg,  s.lon / kDeg,   s.h,         s.v_n.x, s.v_n.y,
           s.v_n.z, e.roll / kDeg, e.pitch / kDeg, e.yaw / kDeg};
+}
+
+NavRecord to_record(double t, const NavState<double>& s) {
+  return to_record(nav_parts(t, s));
 }
 
 NavState<double> to_state(const NavRecord& r) {

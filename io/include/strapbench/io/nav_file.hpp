@@ -29,6 +29,18 @@ constexpr std::size_t kNavColumns = 10;
 static_assert(sizeof(NavRecord) == kNavColumns * sizeof(double), "a record is its doubles");
 
 NavRecord to_record(double t, const NavState<double>& s);
+/// The parts of a NavState a record holds (its attitude, velocity and position), to convert later.
+struct NavParts {
+  double t;
+  Quat<double> q_bn;
+  Vec3<double> v_n;
+  double lat, lon, h;  ///< [rad, rad, m]
+};
+inline NavParts nav_parts(double t, const NavState<double>& s) {
+  return {t, s.q_bn, s.v_n, s.lat, s.lon, s.h};
+}
+/// The same record as to_record(t, s) of the state the parts are taken from.
+NavRecord to_record(const NavParts& p);
 /// A NavState at rest in its history (NavState::initial) from a record.
 NavState<double> to_state(const NavRecord& r);
 
