@@ -1,5 +1,6 @@
 // io/imu_text/{parse,format}: std::from_chars / std::to_chars over a buffer in memory; .../read_file and
-// .../write_file the same through a file (the page cache: what a re-read costs); io/imu_npy/... the binary
+// .../write_file the same through a file (the page cache: what a re-read costs), .../stream_file the read a
+// chunk at a time (io::ImuStream); io/imu_npy/... the binary
 // format; io/raw/... one fread or fwrite of the very bytes of those files, the floor the others compare to.
 // Counters: MB/s of file bytes, samples/s (600 000 samples: 10 min at 1 kHz, the size issue 19 names).
 #include "io_bench.hpp"
@@ -11,10 +12,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "strapbench/io/imu_file.hpp"
+#include "strapbench/io/imu_stream.hpp"
 
 namespace strapbench::bench {
 namespace {
@@ -103,6 +106,22 @@ void bm_write_file(benchmark::State& st, bool npy) {
   set_rates(st, npy ? d.npy_bytes : d.text.size());
 }
 
+/// The same file read a chunk at a time through io::ImuStream (what `mechanize` does): the same checks,
+/// one reused buffer.
+void bm_stream_file(benchmark::State& st, bool npy) {
+  Data& d = data();
+  for (auto _ : st) {
+    io::ImuStream s(npy ? d.npy_path : d.text_path, options());
+    std::size_t n = 0;
+    for (std::span<const io::ImuRecord> r; !(r = s.next()).empty();)
+      n += r.size();
+    if (n != kSamples)
+      st.SkipWithError("wrong record count");
+    benchmark::DoNotOptimize(n);
+  }
+  set_rates(st, npy ? d.npy_bytes : d.text.size());
+}
+
 /// One fread of a file of `bytes` into a buffer allocated once (the floor for reading those bytes).
 void bm_fread(benchmark::State& st, bool npy) {
   Data& d = data();
@@ -150,6 +169,7 @@ void register_io_benchmarks() {
   for (const bool npy : {false, true}) {
     const std::string kind = npy ? "imu_npy" : "imu_text";
     add("io/" + kind + "/read_file", [npy](benchmark::State& st) { bm_read_file(st, npy); });
+    add("io/" + kind + "/stream_file", [npy](benchmark::State& st) { bm_stream_file(st, npy); });
     add("io/" + kind + "/write_file", [npy](benchmark::State& st) { bm_write_file(st, npy); });
     add("io/raw/fread_" + kind + "_bytes", [npy](benchmark::State& st) { bm_fread(st, npy); });
     add("io/raw/fwrite_" + kind + "_bytes", [npy](benchmark::State& st) { bm_fwrite(st, npy); });
