@@ -32,7 +32,7 @@ namespace {
 
 #if defined(STRAPBENCH_PROBE_SELFTEST) && STRAPBENCH_PROBE_SELFTEST > 0
 /// The seed, and with STRAPBENCH_PROBE_SELFTEST == 2 one more normalization of q_bn and the DCM rebuilt from
-/// it and averaged with the seed's: 676 flops against the seed's 614, 10.1% more (work_selftest.py).
+/// it and averaged with the seed's: 706 flops against the seed's 644, 9.6% more (work_selftest.py).
 struct SelftestSeed {
   static constexpr int kSamples = 1;
   static constexpr KernelInfo kInfo{"selftest-seed", "the seed (test-only)",   "ci/gates/tests", 4, 4,

@@ -53,7 +53,7 @@ with tempfile.TemporaryDirectory() as d:
     verdict = json.load(open(out))
     regressed = {(m["baseline"]["item"].split("@")[0], m["baseline"]["metric"]): m["ratio"]
                  for m in verdict["moved"] if m["change"] == "REGRESSION"}
-    # 62 more flops than the seed's 614 (a normalization, a DCM from the quaternion, an average): 10.1%.
+    # 62 more flops than the seed's 644 (a normalization, a DCM from the quaternion, an average): 9.6%.
     assert 1.08 < regressed[("census", "flops")] < 1.13, regressed
     if mode == "valgrind":
         for path in ("scalar", "batched"):
@@ -62,5 +62,5 @@ with tempfile.TemporaryDirectory() as d:
         census_only.append("--census-only")
         assert gate(heavy, "--baseline", base, "--update").returncode == 0
         after = {(r["item"], r["metric"]): r["value"] for r in json.load(open(base))["rows"]}
-        assert after[("census", "flops")] == 676 and all(after[k] == v for k, v in instr.items()), after
+        assert after[("census", "flops")] == 706 and all(after[k] == v for k, v in instr.items()), after
 print("ok")
