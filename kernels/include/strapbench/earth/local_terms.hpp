@@ -35,8 +35,14 @@ inline LocalEarth<T> local_earth(const T& lat, const T& h, const Vec3<T>& v_n) {
   const T a = r.R_N + h, b = r.R_M + h;
   const T d = T(1.0) / (a * b * c);
   const T inv_b = d * a * c, inv_ac = d * b;
-  const Vec3<T> w_en_n{v_n.y * (inv_ac * c), -v_n.x * inv_b, -v_n.y * (inv_ac * s)};
-  return {s, c, r, inv_b, inv_ac, wgs84::w_ie_n(s, c), w_en_n, wgs84::gravity_from_sin(s, h)};
+  return {s,
+          c,
+          r,
+          inv_b,
+          inv_ac,
+          wgs84::w_ie_n(s, c),
+          wgs84::w_en_n_from_reciprocals(v_n, s, c, inv_b, inv_ac),
+          wgs84::gravity_from_sin(s, h)};
 }
 
 }  // namespace strapbench

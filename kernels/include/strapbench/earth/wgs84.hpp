@@ -174,12 +174,17 @@ inline Vec3<T> w_ie_n(const T& sin_lat, const T& cos_lat) {
 /// The three quotients share one division (a SIMD divide costs several FMAs): with a = R_N + h,
 /// b = R_M + h and d = 1 / (a b cos φ), 1/a = d b cos φ, 1/b = d a cos φ and tan φ / a = d b sin φ.
 /// Singular at the poles through tan φ, as the notes' formula is.
+/// The same from those reciprocals: inv_b = 1/b = d a cos φ and inv_ac = 1/(a cos φ) = d b.
+template <class T>
+inline Vec3<T> w_en_n_from_reciprocals(const Vec3<T>& v_n, const T& sin_lat, const T& cos_lat, const T& inv_b,
+                                       const T& inv_ac) {
+  return {v_n.y * (inv_ac * cos_lat), -v_n.x * inv_b, -v_n.y * (inv_ac * sin_lat)};
+}
 template <class T>
 inline Vec3<T> w_en_n(const Vec3<T>& v_n, const T& sin_lat, const T& cos_lat, const T& h, const Radii<T>& r) {
   const T a = r.R_N + h, b = r.R_M + h;
   const T d = T(1.0) / (a * b * cos_lat);
-  const T db = d * b;
-  return {v_n.y * (db * cos_lat), -v_n.x * (d * a * cos_lat), -v_n.y * (db * sin_lat)};
+  return w_en_n_from_reciprocals(v_n, sin_lat, cos_lat, d * a * cos_lat, d * b);
 }
 
 }  // namespace strapbench::wgs84
