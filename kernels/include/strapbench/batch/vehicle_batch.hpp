@@ -159,39 +159,58 @@ class VehicleBatch {
     const std::size_t pitch = in.sample_pitch();
     const std::size_t epoch_doubles = pitch * kSamples;
     constexpr std::size_t kLine = 64 / sizeof(double);
-    // The next pack's first kAhead epochs of increments are asked for with its state: the out-of-order
-    // window holds less than one step, so a load issued by the step itself would wait the whole memory
-    // latency. Within a pack, each epoch asks for the one kInPack epochs on: the hardware prefetchers stop
-    // at 4 KiB page boundaries, and a multi-sample kernel's pack crosses one every few steps (quat4: 28
-    // lines per step). Measured against no in-pack prefetch, alternating rounds in one process,
-    // vehicle-major, one thread, N = 512 to 262144: quat4 1.06-1.08x with transparent huge pages disabled
-    // (prctl), 1.00-1.06x with them; the seed 0.98-1.01x either way. One epoch ahead, three, four or eight
-    // gained less.
-    constexpr std::size_t kAhead = 4, kInPack = 2;
     const auto prefetch_increments = [&](const double* at, std::size_t n_epochs) {
       for (std::size_t d = 0; d < n_epochs * epoch_doubles; d += kLine)
         __builtin_prefetch(at + d, 0);
     };
-    // The next pack's state rows are 37 lines on 37 different pages, too many streams for the hardware
-    // prefetchers at N = 10^6: asked for one pack ahead, they arrive while this pack computes.
-    const auto prefetch_pack = [&](std::size_t p) {
+    const int rows = fields_ + 1;  // the state's rows and the non-finite word
+    const auto prefetch_rows = [&](std::size_t p, int from, int to) {
       const double* base = states_.data() + p * kPack;
-      for (int j = 0; j <= fields_; ++j)
+      for (int j = from; j < to; ++j)
         __builtin_prefetch(base + std::size_t(j) * stride_, 1);
-      prefetch_increments(in.pack_samples(p, first_epoch * kSamples), std::min(epochs, kAhead));
     };
+    // Software prefetch, because the out-of-order window holds less than one step, so a load issued by the
+    // step itself would wait the whole memory latency, and the hardware prefetchers stop at 4 KiB pages
+    // (a four-sample pack-step reads 28 lines) and cannot follow the 38 state rows (38 pages apart at
+    // N = 10^6).
+    // A run over the whole block (vehicle-major) reads its packs' increments as one stream: pack p's last
+    // sample is followed in memory by pack p + 1's first. Each epoch asks for the one kStream epochs on,
+    // across pack boundaries, and for 1/epochs of the next pack's state rows, so that the requests in flight
+    // stay few and even. Against the burst this replaced (the next pack's rows and its first 4 epochs of
+    // increments at each pack's start, then 2 epochs ahead within the pack: 38 + 112 requests at once for
+    // quat4), vehicle-major, one thread, the bench workload, medians of 5-7 interleaved rounds in one
+    // process (M vehicle-steps/s, N = 10^6 / N = 4096): quat4 64.0 / 65.3 against 56.1 / 63.9, quat3
+    // 67.7 / 69.8 against 60.8 / 68.1, dcm4-exact 46.3 / 48.0 against 41.3 / 46.1, quat2 68.8 / 71.2
+    // against 66.0 / 71.1, seed 103.9 / 106.8 against 98.4 / 105.9. One epoch ahead gave the same within
+    // 2%; reading the block alone ran at 35-42 GB/s against the kernels' 5-13 GB/s, so the stream's
+    // timing, not the bandwidth, was what cost.
+    // Other runs (a step, or a part of the block) keep the burst: their packs' increments are not
+    // contiguous, and a step has one epoch to spread over.
+    constexpr std::size_t kStream = 2, kAhead = 4, kInPack = 2;
+    const bool one_stream = first_epoch == 0 && epochs == in.epochs() && !in.is_shared() && first < last;
+    const double* stream_end = one_stream ? in.pack_samples(last - 1, 0) + in.samples() * pitch : nullptr;
     std::array<Increment<Batch>, kSamples> m;
     NavState<Batch> s;
     for (std::size_t p = first; p < last; ++p) {
-      if (p + 1 < last)
-        prefetch_pack(p + 1);
+      const bool next = p + 1 < last;
+      if (next && !one_stream) {
+        prefetch_rows(p + 1, 0, rows);
+        prefetch_increments(in.pack_samples(p + 1, first_epoch * kSamples), std::min(epochs, kAhead));
+      }
       double* base = states_.data() + p * kPack;
       load_pack(s, base, stride_);
       Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
       const double* src = in.pack_samples(p, first_epoch * kSamples);
       for (std::size_t e = 0; e < epochs; ++e) {
-        if (e + kInPack < epochs)
+        if (one_stream) {
+          if (std::size_t(stream_end - src) >= (kStream + 1) * epoch_doubles)
+            prefetch_increments(src + kStream * epoch_doubles, 1);
+          if (next)
+            prefetch_rows(p + 1, int(e * std::size_t(rows) / epochs),
+                          int((e + 1) * std::size_t(rows) / epochs));
+        } else if (e + kInPack < epochs) {
           prefetch_increments(src + kInPack * epoch_doubles, 1);
+        }
         for (int k = 0; k < kSamples; ++k, src += pitch)
           load_pack(m[k], src, kPack);
         bad += std::apply([](auto&... x) { return nonfinite_probe(x...); }, m);
