@@ -1,6 +1,7 @@
 #include "targets.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "strapbench/kernels/catalogue.hpp"
 
@@ -22,6 +23,16 @@ constexpr int kLargeNMaxSamples = 5;
 
 std::string batch_name(const std::string& kernel, const char* n) {
   return "batch/" + kernel + "/vehicle/N:" + n + "/threads:1";
+}
+
+/// The OpenMP wait policy the two-thread figure was taken under: it sets what a fork costs (a passive
+/// worker wakes ~16 us after the fork on the 2-core Zen 5 VM, against ~330 us of work per thread).
+std::string wait_policy() {
+  std::string out;
+  for (const char* var : {"OMP_WAIT_POLICY", "GOMP_SPINCOUNT"})
+    if (const char* v = std::getenv(var))
+      out += (out.empty() ? "" : " ") + std::string(var) + "=" + v;
+  return out.empty() ? "the libgomp default wait policy" : out;
 }
 
 std::string strip_suffix(std::string name) {
@@ -107,9 +118,10 @@ int print_targets(const std::map<std::string, double>& m, const std::string& cpu
   std::printf("not timed at N = 10^6 (compute-bound, blocks of 7-14 GB: targets.cpp): %s\n", untimed.c_str());
   std::printf(
       "summary: %d of %zu targets met on %s; seed batched %.1f M vehicle-steps/s, %.2fx scalar, "
-      "%.1fx Eigen, 2 threads %.2fx; N = 10^6 >= 0.9 for %d of %d kernels (lowest %s %.2f)\n",
+      "%.1fx Eigen, 2 threads %.2fx (%s); N = 10^6 >= 0.9 for %d of %d kernels (lowest %s %.2f)\n",
       int(targets.size()) - missed, targets.size(), cpu.c_str(), b1 * 1e-6, scalar > 0 ? b1 / scalar : 0.0,
-      eigen > 0 ? b1 / eigen : 0.0, b1 > 0 ? b2 / b1 : 0.0, large_met, large_all, worst.c_str(), worst_ratio);
+      eigen > 0 ? b1 / eigen : 0.0, b1 > 0 ? b2 / b1 : 0.0, wait_policy().c_str(), large_met, large_all,
+      worst.c_str(), worst_ratio);
   return missed;
 }
 
