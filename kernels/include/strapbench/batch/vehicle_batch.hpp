@@ -164,9 +164,9 @@ class VehicleBatch {
         __builtin_prefetch(at + d, 0);
     };
     const int rows = fields_ + 1;  // the state's rows and the non-finite word
-    const auto prefetch_rows = [&](std::size_t p, int from, int to) {
+    const auto prefetch_rows = [&](std::size_t p) {
       const double* base = states_.data() + p * kPack;
-      for (int j = from; j < to; ++j)
+      for (int j = 0; j < rows; ++j)
         __builtin_prefetch(base + std::size_t(j) * stride_, 1);
     };
     // Software prefetch, because the out-of-order window holds less than one step, so a load issued by the
@@ -175,15 +175,15 @@ class VehicleBatch {
     // N = 10^6).
     // A run over the whole block (vehicle-major) reads its packs' increments as one stream: pack p's last
     // sample is followed in memory by pack p + 1's first. Each epoch asks for the one kStream epochs on,
-    // across pack boundaries, and for 1/epochs of the next pack's state rows, so that the requests in flight
-    // stay few and even. Against the burst this replaced (the next pack's rows and its first 4 epochs of
-    // increments at each pack's start, then 2 epochs ahead within the pack: 38 + 112 requests at once for
-    // quat4), vehicle-major, one thread, the bench workload, medians of 5-7 interleaved rounds in one
-    // process (M vehicle-steps/s, N = 10^6 / N = 4096): quat4 64.0 / 65.3 against 56.1 / 63.9, quat3
-    // 67.7 / 69.8 against 60.8 / 68.1, dcm4-exact 46.3 / 48.0 against 41.3 / 46.1, quat2 68.8 / 71.2
-    // against 66.0 / 71.1, seed 103.9 / 106.8 against 98.4 / 105.9. One epoch ahead gave the same within
-    // 2%; reading the block alone ran at 35-42 GB/s against the kernels' 5-13 GB/s, so the stream's
-    // timing, not the bandwidth, was what cost.
+    // across pack boundaries, so the requests in flight stay few and even; the next pack's state rows are
+    // asked for at each pack's start. Against the burst this replaced (the rows and also the next pack's
+    // first 4 epochs of increments at each pack's start, then 2 epochs ahead within the pack: 38 + 112
+    // requests at once for quat4), one thread, the bench workload, old and new engine interleaved in one
+    // process (medians of 3-15 rounds): N = 10^6 quat4 1.165x, dcm4-exact 1.134x, seed 1.048x; N = 4096
+    // quat4 1.018x, seed 1.001-1.008x (two threads 0.986-0.994x). Reading the block alone ran at 35-42 GB/s
+    // against the kernels' 5-13 GB/s: the prefetch's timing, not the bandwidth, was what cost. Spreading
+    // the rows over the epochs too gained <= 1.5% at N = 10^6 and cost the seed 1.6-1.9% at N = 4096; four
+    // epochs ahead instead of two gave the same within 1%.
     // Other runs (a step, or a part of the block) keep the burst: their packs' increments are not
     // contiguous, and a step has one epoch to spread over.
     constexpr std::size_t kStream = 2, kAhead = 4, kInPack = 2;
@@ -193,10 +193,10 @@ class VehicleBatch {
     NavState<Batch> s;
     for (std::size_t p = first; p < last; ++p) {
       const bool next = p + 1 < last;
-      if (next && !one_stream) {
-        prefetch_rows(p + 1, 0, rows);
+      if (next)
+        prefetch_rows(p + 1);
+      if (next && !one_stream)
         prefetch_increments(in.pack_samples(p + 1, first_epoch * kSamples), std::min(epochs, kAhead));
-      }
       double* base = states_.data() + p * kPack;
       load_pack(s, base, stride_);
       Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
@@ -205,9 +205,6 @@ class VehicleBatch {
         if (one_stream) {
           if (std::size_t(stream_end - src) >= (kStream + 1) * epoch_doubles)
             prefetch_increments(src + kStream * epoch_doubles, 1);
-          if (next)
-            prefetch_rows(p + 1, int(e * std::size_t(rows) / epochs),
-                          int((e + 1) * std::size_t(rows) / epochs));
         } else if (e + kInPack < epochs) {
           prefetch_increments(src + kInPack * epoch_doubles, 1);
         }
