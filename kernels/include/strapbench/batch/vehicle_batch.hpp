@@ -184,9 +184,9 @@ class VehicleBatch {
     // against the kernels' 5-13 GB/s: the prefetch's timing, not the bandwidth, was what cost. Spreading
     // the rows over the epochs too gained <= 1.5% at N = 10^6 and cost the seed 1.6-1.9% at N = 4096; four
     // epochs ahead instead of two gave the same within 1%.
-    // Other runs (a step, or a part of the block) keep the burst: their packs' increments are not
-    // contiguous, and a step has one epoch to spread over.
-    constexpr std::size_t kStream = 2, kAhead = 4, kInPack = 2;
+    // Other runs (a step, or a part of the block) keep the burst and stream within each pack only: their
+    // packs' increments are not contiguous, and a step has one epoch to spread over.
+    constexpr std::size_t kAhead = 4, kStream = 2;
     const bool one_stream = first_epoch == 0 && epochs == in.epochs() && !in.is_shared() && first < last;
     const double* stream_end = one_stream ? in.pack_samples(last - 1, 0) + in.samples() * pitch : nullptr;
     std::array<Increment<Batch>, kSamples> m;
@@ -201,13 +201,11 @@ class VehicleBatch {
       load_pack(s, base, stride_);
       Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
       const double* src = in.pack_samples(p, first_epoch * kSamples);
+      // Where the stream ends: the range's last increment, or this pack's last one of the run.
+      const double* end = one_stream ? stream_end : src + epochs * epoch_doubles;
       for (std::size_t e = 0; e < epochs; ++e) {
-        if (one_stream) {
-          if (std::size_t(stream_end - src) >= (kStream + 1) * epoch_doubles)
-            prefetch_increments(src + kStream * epoch_doubles, 1);
-        } else if (e + kInPack < epochs) {
-          prefetch_increments(src + kInPack * epoch_doubles, 1);
-        }
+        if (std::size_t(end - src) >= (kStream + 1) * epoch_doubles)
+          prefetch_increments(src + kStream * epoch_doubles, 1);
         for (int k = 0; k < kSamples; ++k, src += pitch)
           load_pack(m[k], src, kPack);
         bad += std::apply([](auto&... x) { return nonfinite_probe(x...); }, m);
