@@ -46,8 +46,9 @@ struct BatchOptions {
   /// Fewer packs than this per thread run on one thread: a fork/join costs microseconds, a pack-step about
   /// 0.15 µs, so tiny batches are faster alone (and the results are the same either way).
   int min_packs_per_thread = 16;
-  /// How packs are shared out. 0 (or less): guided, each thread taking a contiguous run of half its share of
-  /// what remains, down to a single pack (few grabs, and the last ones small, so threads finish together).
+  /// How packs are shared out. 0 (or less): each thread first takes one contiguous share of all but a
+  /// sixteenth of the packs, then the rest goes guided, each grab half the asking thread's share of what
+  /// remains, down to a single pack (few grabs, and the last ones small, so threads finish together).
   /// k >= 1: k equal chunks per thread, handed out dynamically (1: one equal range each). The results are
   /// the same bits whatever the choice; only the balance between unequal cores changes.
   int chunks_per_thread = 0;
@@ -248,10 +249,19 @@ class VehicleBatch {
     // shared machine do not run at the same speed (a neighbour, an interrupt, a thread woken later), and
     // with equal static ranges the slowest core sets the time.
     if (opt_.chunks_per_thread <= 0) {
-      // Guided: each grab takes half the asking thread's share of what remains, so the first runs are long
-      // (a few atomics per call) and the last ones a pack or two, and no thread waits long at the end.
-      // Measured, seed, vehicle-major, 2 threads, alternating rounds in one process: 1.04-1.07x the
-      // 8-chunks-per-thread schedule at N = 4096 and 1.00-1.02x at N = 10^6.
+      // A share each of all but a reserve of np / 16 packs, then guided over the reserve: each grab half the
+      // asking thread's share of what remains, down to a pack, so no thread waits long at the end. A grab
+      // costs ~1-2 us (a contended atomic, the body's constants, a range's first pack not prefetched), so
+      // their number is what the schedule sets: guided from the start makes 23 grabs at N = 4096 (512 packs,
+      // two threads) and 15 at N = 512, this 15 and 6.
+      // The reserve absorbs a thread that starts late (a passive worker wakes ~16 us after the fork, ~5% of
+      // a 16-epoch run at N = 4096) or runs slow. Against guided from the start, 2 threads, vehicle-major,
+      // alternating calls in one process (medians of 300 x 3), 2-core AMD EPYC (Zen 5): seed N = 4096
+      // 1.019-1.025x (two threads 1.99-2.01x one, against 1.94-1.98x), quat4 1.014-1.02x, seed N = 512
+      // 1.12-1.13x, N = 10^6 1.005-1.008x; with OMP_WAIT_POLICY=passive seed N = 4096 1.04-1.07x, N = 512
+      // 1.17-1.2x.
+      const std::size_t reserve = np / 16, T = std::size_t(threads);
+      const std::size_t share = std::max<std::size_t>(1, (np - reserve) / T);
       std::atomic<std::size_t> next{0};
 #pragma omp parallel num_threads(threads)
       for (;;) {
@@ -259,7 +269,8 @@ class VehicleBatch {
         do {
           if (lo >= np)
             break;
-          take = std::max<std::size_t>(1, (np - lo) / (2 * std::size_t(threads)));
+          take = lo + share <= T * share ? share : std::max<std::size_t>(1, (np - lo) / (2 * T));
+          take = std::min(take, np - lo);
         } while (!next.compare_exchange_weak(lo, lo + take, std::memory_order_relaxed));
         if (lo >= np)
           break;
