@@ -255,11 +255,13 @@ class VehicleBatch {
       // their number is what the schedule sets: guided from the start makes 23 grabs at N = 4096 (512 packs,
       // two threads) and 15 at N = 512, this 15 and 6.
       // The reserve absorbs a thread that starts late (a passive worker wakes ~16 us after the fork, ~5% of
-      // a 16-epoch run at N = 4096) or runs slow. Against guided from the start, 2 threads, vehicle-major,
-      // alternating calls in one process (medians of 300 x 3), 2-core AMD EPYC (Zen 5): seed N = 4096
-      // 1.019-1.025x (two threads 1.99-2.01x one, against 1.94-1.98x), quat4 1.014-1.02x, seed N = 512
-      // 1.12-1.13x, N = 10^6 1.005-1.008x; with OMP_WAIT_POLICY=passive seed N = 4096 1.04-1.07x, N = 512
-      // 1.17-1.2x.
+      // a 16-epoch run at N = 4096) or runs slow, up to about a sixteenth of the work; a core slowed more
+      // than that over a whole call sets the time (guided from the start would rebalance it; so does
+      // chunks_per_thread = k, at k grabs per thread).
+      // Against guided from the start, 2 threads, vehicle-major, alternating calls in one process (medians
+      // of 300 x 3), 2-core AMD EPYC (Zen 5): seed N = 4096 1.019-1.025x (two threads 1.99-2.01x one,
+      // against 1.94-1.98x), quat4 1.014-1.02x, seed N = 512 1.12-1.13x, N = 10^6 1.005-1.008x; with
+      // OMP_WAIT_POLICY=passive seed N = 4096 1.04-1.07x, N = 512 1.17-1.2x.
       const std::size_t reserve = np / 16, T = std::size_t(threads);
       const std::size_t share = std::max<std::size_t>(1, (np - reserve) / T);
       std::atomic<std::size_t> next{0};
