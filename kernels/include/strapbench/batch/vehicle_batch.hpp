@@ -271,8 +271,8 @@ class VehicleBatch {
         do {
           if (lo >= np)
             break;
+          // Never past np: the T shares end at T * share <= np - reserve (or share is 1, and lo < np).
           take = lo + share <= T * share ? share : std::max<std::size_t>(1, (np - lo) / (2 * T));
-          take = std::min(take, np - lo);
         } while (!next.compare_exchange_weak(lo, lo + take, std::memory_order_relaxed));
         if (lo >= np)
           break;
