@@ -54,6 +54,16 @@ struct BatchOptions {
   int chunks_per_thread = 0;
 };
 
+/// Whether kernel K reads its increments through a staging copy (K::kStageIncrements, default false): a
+/// pack's block, up to kStageDoubles at a time, copied into a buffer on the stack and read from there.
+template <class K>
+constexpr bool stages_increments() {
+  if constexpr (requires { K::kStageIncrements; })
+    return K::kStageIncrements;
+  else
+    return false;
+}
+
 template <class K>
 class VehicleBatch {
  public:
@@ -188,7 +198,19 @@ class VehicleBatch {
     // Other runs (a step, or a part of the block) keep the burst and stream within each pack only: their
     // packs' increments are not contiguous, and a step has one epoch to spread over.
     constexpr std::size_t kAhead = 4, kStream = 2;
-    const bool one_stream = first_epoch == 0 && epochs == in.epochs() && !in.is_shared() && first < last;
+    // A staged kernel copies each pack's increments, kStageDoubles (32 KiB) at a time, into `stage` and
+    // reads them from there, with no prefetch of them at all: `taylor4`'s step reading its block straight
+    // from memory lost ~140 ns per pack-step at N = 262144 (9.3 against 11.1 M/s from an L1-resident pack),
+    // whatever the prefetch scheme, and its staged copy runs 10.2 (bench/README, "`taylor4` at N = 10^6").
+    // The copy's loads are many and independent, so its misses overlap; the step's own were not hidden.
+    // A lighter step cannot pay for the copy (quat4 54 against 59-64 M/s), hence the kernel's choice.
+    constexpr bool kStage = stages_increments<K>();
+    constexpr std::size_t kStageDoubles = 4096;
+    const bool staged = kStage && !in.is_shared() && epochs > 1 && epoch_doubles <= kStageDoubles;
+    const std::size_t stage_epochs = staged ? kStageDoubles / epoch_doubles : 0;
+    alignas(64) std::array<double, kStage ? kStageDoubles : 1> stage;
+    const bool one_stream =
+        !staged && first_epoch == 0 && epochs == in.epochs() && !in.is_shared() && first < last;
     const double* stream_end = one_stream ? in.pack_samples(last - 1, 0) + in.samples() * pitch : nullptr;
     std::array<Increment<Batch>, kSamples> m;
     NavState<Batch> s;
@@ -196,17 +218,31 @@ class VehicleBatch {
       const bool next = p + 1 < last;
       if (next)
         prefetch_rows(p + 1);
-      if (next && !one_stream)
+      if (next && !one_stream && !staged)
         prefetch_increments(in.pack_samples(p + 1, first_epoch * kSamples), std::min(epochs, kAhead));
       double* base = states_.data() + p * kPack;
       load_pack(s, base, stride_);
       Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
-      const double* src = in.pack_samples(p, first_epoch * kSamples);
+      const double* const block = in.pack_samples(p, first_epoch * kSamples);
+      const double* src = block;
       // Where the stream ends: the range's last increment, or this pack's last one of the run.
       const double* end = one_stream ? stream_end : src + epochs * epoch_doubles;
       for (std::size_t e = 0; e < epochs; ++e) {
-        if (std::size_t(end - src) >= (kStream + 1) * epoch_doubles)
+        if (staged) {
+          if (e % stage_epochs == 0) {
+            // Lanes, not memcpy: glibc picks its copy by CPU, and the work gate counts these instructions.
+            // The empty asm keeps GCC from turning the loop back into a memcpy call.
+            const std::size_t n = std::min(stage_epochs, epochs - e) * epoch_doubles;
+            const double* from = block + e * epoch_doubles;
+            for (std::size_t d = 0; d < n; d += kPack) {
+              Batch::load_aligned(from + d).store_aligned(stage.data() + d);
+              asm volatile("" ::: "memory");
+            }
+            src = stage.data();
+          }
+        } else if (std::size_t(end - src) >= (kStream + 1) * epoch_doubles) {
           prefetch_increments(src + kStream * epoch_doubles, 1);
+        }
         for (int k = 0; k < kSamples; ++k, src += pitch)
           load_pack(m[k], src, kPack);
         bad += std::apply([](auto&... x) { return nonfinite_probe(x...); }, m);

@@ -26,6 +26,9 @@ struct Taylor4
       6,
       kSamples,
       validity::kTaylor20};
+  /// The engine copies each pack's block of increments to the stack before its epochs
+  /// (batch/vehicle_batch.hpp): read straight from memory, this step lost ~13% at N = 10^6 to N = 4096.
+  static constexpr bool kStageIncrements = true;
 };
 
 }  // namespace strapbench
