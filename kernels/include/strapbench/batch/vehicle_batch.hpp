@@ -203,7 +203,9 @@ class VehicleBatch {
     // from memory lost ~140 ns per pack-step at N = 262144 (9.3 against 11.1 M/s from an L1-resident pack),
     // whatever the prefetch scheme, and its staged copy runs 10.2 (bench/README, "`taylor4` at N = 10^6").
     // The copy's loads are many and independent, so its misses overlap; the step's own were not hidden.
-    // A lighter step cannot pay for the copy (quat4 54 against 59-64 M/s), hence the kernel's choice.
+    // A lighter step cannot pay for the copy (quat4 staged: 54 against 64 M/s at N = 4096), hence the
+    // kernel's choice. One epoch (a step) is not staged: its copy has no more misses to overlap than the
+    // step's own loads (taylor4 0.93x at N = 10^6).
     constexpr bool kStage = stages_increments<K>();
     constexpr std::size_t kStageDoubles = 4096;
     const bool staged = kStage && !in.is_shared() && epochs > 1 && epoch_doubles <= kStageDoubles;
