@@ -27,7 +27,8 @@ struct Taylor4
       kSamples,
       validity::kTaylor20};
   /// The engine copies each pack's block of increments to the stack before its epochs
-  /// (batch/vehicle_batch.hpp): read straight from memory, this step lost ~13% at N = 10^6 to N = 4096.
+  /// (batch/vehicle_batch.hpp): reading them straight from memory, this step ran at 0.84-0.87 of its
+  /// N = 4096 speed at N = 10^6; staged, 0.92-0.95 (bench/README, "`taylor4` at N = 10^6").
   static constexpr bool kStageIncrements = true;
 };
 
