@@ -30,6 +30,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "baselines.hpp"
 #include "divider_probe.hpp"
 #include "eigen_seed.hpp"
 #include "io_bench.hpp"
@@ -51,8 +52,6 @@ using batch::Order;
 using batch::VehicleBatch;
 using benchmark::Counter;
 
-/// Epochs per benchmark iteration: vehicle-major runs hold their state in registers over this many updates.
-constexpr std::size_t kEpochs = 16;
 constexpr double kDt = kWorkloadDt;  ///< the workload's sample interval [s] (workload.hpp)
 /// Every iteration flies the vehicles through the same increments once more, so a long benchmark would take
 /// them where the workload no longer stands for anything (heights of tens of km, then over the pole:
@@ -181,22 +180,13 @@ std::size_t injected_vehicles(std::string_view kernel, std::size_t n) {
 }
 
 // --- The benchmarks ---
-/// One scalar vehicle through kEpochs updates, flattened like the batch engine's pack loop so that both
-/// instantiations of the kernel are compiled alike (only libm's sin/cos stay calls).
-template <class K>
-STRAPBENCH_FLATTEN void scalar_vehicle(NavState<double>& s, const Increment<double>* in) {
-  constexpr int S = K::kSamples;
-  for (std::size_t e = 0; e < kEpochs; ++e)
-    K::template step<double>(s, std::span<const Increment<double>, S>(in + e * S, S));
-}
-
 template <class K>
 void bm_scalar(benchmark::State& st, std::size_t n, OpCounts ops) {
   constexpr int S = K::kSamples;
   const std::vector<NavState<double>> init = initial_states(n);
   std::vector<NavState<double>> s = init;
   const std::vector<Increment<double>>& in = aos_for(n, S);
-  const std::size_t per = kEpochs * S;
+  const ScalarRun run = scalar_run(K::kInfo.name);  // baselines.cpp: compiled without the engine's flags
   Restarts restarts(S);
   const std::vector<NavState<double>> extra_init(
       init.begin(), init.begin() + std::ptrdiff_t(injected_vehicles(K::kInfo.name, n)));
@@ -208,10 +198,8 @@ void bm_scalar(benchmark::State& st, std::size_t n, OpCounts ops) {
       s = init;
       extra = extra_init;
     });
-    for (std::size_t v = 0; v < n; ++v)
-      scalar_vehicle<K>(s[v], in.data() + v * per);
-    for (std::size_t v = 0; v < extra.size(); ++v)
-      scalar_vehicle<K>(extra[v], in.data() + v * per);
+    run(s.data(), n, in.data());
+    run(extra.data(), extra.size(), in.data());
     benchmark::DoNotOptimize(s.data());
     benchmark::ClobberMemory();
   }
@@ -321,12 +309,7 @@ void bm_eigen_seed(benchmark::State& st, std::size_t n, OpCounts ops) {
   Restarts restarts(1);
   for (auto _ : st) {
     restarts.tick(st, [&] { s = init; });
-    for (std::size_t v = 0; v < n; ++v)
-      for (std::size_t e = 0; e < kEpochs; ++e) {
-        const Increment<double>& m = in[v * kEpochs + e];
-        baseline::eigen_seed_step(s[v], Eigen::Vector3d(m.dtheta.x, m.dtheta.y, m.dtheta.z),
-                                  Eigen::Vector3d(m.dvel.x, m.dvel.y, m.dvel.z), m.dt);
-      }
+    eigen_seed_run(s.data(), n, in.data());  // baselines.cpp, as the scalar runs
     benchmark::DoNotOptimize(s.data());
     benchmark::ClobberMemory();
   }

@@ -2,6 +2,8 @@
 # golden/: the reproducibility check: every build reproduces the committed hashes of reference data and
 # kernel states.
 add_executable(strapbench_golden golden/golden.cpp)
+# Built as the engine is, so that the hashes cover the scheduled code (cmake/strapbenchOptions.cmake).
+set_source_files_properties(golden/golden.cpp PROPERTIES COMPILE_OPTIONS "${STRAPBENCH_ENGINE_SCHED_FLAGS}")
 target_link_libraries(strapbench_golden PRIVATE strapbench::kernels strapbench::io strapbench::reference strapbench::montecarlo
                                                 OpenMP::OpenMP_CXX strapbench_options)
 if(STRAPBENCH_BUILD_TESTS)

@@ -26,6 +26,7 @@ set_target_properties(strapbench_io strapbench_reference PROPERTIES POSITION_IND
 
 # NO_EXTRAS: no link-time optimization and no stripping, so that the module is compiled as the CLI is.
 pybind11_add_module(strapbench_python MODULE NO_EXTRAS src/module.cpp src/runs.cpp)
+set_source_files_properties(src/runs.cpp PROPERTIES COMPILE_OPTIONS "${STRAPBENCH_ENGINE_SCHED_FLAGS}")
 set_target_properties(strapbench_python PROPERTIES OUTPUT_NAME strapbench)
 target_link_libraries(strapbench_python PRIVATE strapbench::io strapbench::reference strapbench::kernels
                                                 OpenMP::OpenMP_CXX strapbench_options)
