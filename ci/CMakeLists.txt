@@ -4,11 +4,11 @@
 add_executable(strapbench_golden golden/golden.cpp)
 # Built as the engine is, so that the hashes cover the scheduled code (cmake/strapbenchOptions.cmake).
 set_source_files_properties(golden/golden.cpp PROPERTIES COMPILE_OPTIONS "${STRAPBENCH_ENGINE_SCHED_FLAGS}")
-target_link_libraries(strapbench_golden PRIVATE strapbench::kernels strapbench::io strapbench::reference strapbench::montecarlo
+target_link_libraries(strapbench_golden PRIVATE strapbench::kernels strapbench::io strapbench::reference strapbench::montecarlo_driver
                                                 OpenMP::OpenMP_CXX strapbench_options)
 if(STRAPBENCH_BUILD_TESTS)
   add_test(NAME ci_golden_hashes COMMAND strapbench_golden --check ${CMAKE_CURRENT_SOURCE_DIR}/golden/hashes.txt)
-  set_tests_properties(ci_golden_hashes PROPERTIES LABELS validation)
+  set_tests_properties(ci_golden_hashes PROPERTIES LABELS "validation;lanes;fast")
 endif()
 
 # gates/: the regression gates behind `strapbench gate accuracy|work|speed` (cli/cmd_gate.cpp), and the
@@ -35,7 +35,13 @@ function(strapbench_add_probe name selftest)
                                              STRAPBENCH_PROBE_SELFTEST=${selftest})
 endfunction()
 strapbench_add_probe(strapbench_work_probe 0)
-install(TARGETS strapbench_work_probe)
+if(STRAPBENCH_SANITIZE)
+  # Nothing under the sanitizers runs it (the work gate counts an uninstrumented probe), so it is not built.
+  set_target_properties(strapbench_work_probe PROPERTIES EXCLUDE_FROM_ALL ON)
+else()
+  install(TARGETS strapbench_work_probe)
+endif()
+add_dependencies(strapbench_lanes_checks strapbench_golden strapbench_work_probe)
 
 if(STRAPBENCH_BUILD_TESTS)
   add_subdirectory(gates/tests)

@@ -28,10 +28,22 @@ if(STRAPBENCH_SANITIZE)
   target_link_options(strapbench_options INTERFACE -fsanitize=${STRAPBENCH_SANITIZE})
 endif()
 
-# strapbench_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit|validation)
+# strapbench_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit|validation [lanes] [SLOW])
+# Labels (ctest -L, ci/README.md "The test suite"): unit or validation; `lanes` where the outcome depends on
+# the lane width or instruction set (the x86-64-v3 stage runs these); `fast` on every executable not marked
+# SLOW (a test of its takes more than a few seconds in Release), which `scripts/test.sh --quick` runs.
+# The target strapbench_lanes_checks builds what the x86-64-v3 stage runs: every `lanes` test, and (ci/) the
+# golden hashes and the work gate's probes.
+add_custom_target(strapbench_lanes_checks)
 function(strapbench_add_test)
-  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "SLOW" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} strapbench_options GTest::gtest_main)
+  if(NOT T_SLOW)
+    list(APPEND T_LABELS fast)
+  endif()
+  if("lanes" IN_LIST T_LABELS)
+    add_dependencies(strapbench_lanes_checks ${T_NAME})
+  endif()
   gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -36,10 +36,10 @@ if(STRAPBENCH_BUILD_TESTS)
   # README's example into a temporary directory.
   add_test(NAME Python.module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                                       ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(Python.module PROPERTIES LABELS unit ENVIRONMENT
+  set_tests_properties(Python.module PROPERTIES LABELS "unit;fast" ENVIRONMENT
                        "PYTHONPATH=$<TARGET_FILE_DIR:strapbench_python>;STRAPBENCH_EXE=$<TARGET_FILE:strapbench>;OMP_WAIT_POLICY=passive")
   add_test(NAME Python.example COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/kernel_vs_reference.py
                                        --duration 20 --out ${CMAKE_CURRENT_BINARY_DIR}/example)
-  set_tests_properties(Python.example PROPERTIES LABELS unit ENVIRONMENT
+  set_tests_properties(Python.example PROPERTIES LABELS "unit;fast" ENVIRONMENT
                        "PYTHONPATH=$<TARGET_FILE_DIR:strapbench_python>;MPLBACKEND=Agg")
 endif()

@@ -91,7 +91,7 @@ TEST_F(Cli, KernelsListsTheCatalogueAndReportChecksItsOptions) {
              {"report --out " + path("r") + " --bench-json " + path("none.json"),
               "--bench-json " + path("none.json") + ": cannot open the file"},
              {"report --out " + path("r") + " --bench-json " + path("bad.json"),
-              path("bad.json") + ":1:17: not JSON: unexpected character '}'"},
+              path("bad.json") + ":1:17: not JSON: syntax error while parsing value - unexpected '}'"},
              {"report --out " + path("r") + " --bench-json " + path("unknown.json"),
               path("unknown.json") + ": benchmarks[0].name: unknown kernel 'nosuch'"}};
   write("bad.json", "{\"benchmarks\": [}");

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "strapbench/lane/lane.hpp"  // STRAPBENCH_ASAN
 #include "strapbench/montecarlo/run.hpp"
 
 namespace strapbench::montecarlo {
@@ -28,7 +29,7 @@ TEST_P(Agreement, TacticalGradeSigmaMatchesSqrtPForTenMinutes) {
   opt.rate = 100.0;
   opt.grade = sensors::load_imu_grade("tactical");
   // Under AddressSanitizer (a tenth of the speed) fewer vehicles: the interval widens with them, as stated.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(STRAPBENCH_ASAN)  // strapbench/lane/lane.hpp
   opt.n = 256;
 #else
   opt.n = 2048;

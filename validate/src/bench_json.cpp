@@ -12,6 +12,8 @@
 #include <map>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "strapbench/io/error.hpp"
 #include "strapbench/validate/kernel_table.hpp"
 
@@ -19,212 +21,32 @@ namespace strapbench::validate {
 
 namespace {
 
-struct Json {
-  enum Kind { kNull, kBool, kNumber, kString, kArray, kObject } kind = kNull;
-  bool boolean = false;
-  double number = 0;
-  std::string string;
-  std::vector<Json> array;
-  std::vector<std::pair<std::string, Json>> object;
+using nlohmann::json;
 
-  const Json* get(const std::string& key) const {
-    for (const auto& [k, v] : object)
-      if (k == key)
-        return &v;
-    return nullptr;
-  }
-};
-
-/// Recursive descent over RFC 8259; errors say where (line:column) and what was expected.
-class Parser {
- public:
-  Parser(const std::string& text, const std::string& path) : s_(text), path_(path) {}
-
-  Json document() {
-    Json v = value(0);
-    skip_space();
-    if (i_ != s_.size())
-      fail("text after the JSON value");
-    return v;
-  }
-
- private:
-  [[noreturn]] void fail(const std::string& what) const {
+/// The document, or io::InputError "path:line:col: not JSON: what" (nlohmann's byte offset turned into a
+/// line and column of the text).
+json parse_document(const std::string& text, const std::string& path) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
     long line = 1, col = 1;
-    for (std::size_t k = 0; k < i_ && k < s_.size(); ++k)
-      s_[k] == '\n' ? (++line, col = 1) : ++col;
-    throw io::InputError(path_ + ":" + std::to_string(line) + ":" + std::to_string(col) +
-                         ": not JSON: " + what);
+    const std::size_t at = e.byte == 0 ? 0 : std::min<std::size_t>(e.byte - 1, text.size());
+    for (std::size_t k = 0; k < at; ++k)
+      text[k] == '\n' ? (++line, col = 1) : ++col;
+    std::string what = e.what();
+    const std::size_t colon = what.find(": ", what.find("parse error"));
+    what = colon == std::string::npos ? what : what.substr(colon + 2);
+    throw io::InputError(path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": not JSON: " + what);
   }
-  void skip_space() {
-    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\n' || s_[i_] == '\r'))
-      ++i_;
-  }
-  bool literal(const char* word) {
-    const std::size_t n = std::char_traits<char>::length(word);
-    if (s_.compare(i_, n, word) != 0)
-      return false;
-    i_ += n;
-    return true;
-  }
-  Json value(int depth) {
-    if (depth > 64)
-      fail("nested deeper than 64 levels");
-    skip_space();
-    if (i_ >= s_.size())
-      fail("unexpected end of the file");
-    Json v;
-    const char c = s_[i_];
-    if (c == '{') {
-      v.kind = Json::kObject;
-      ++i_;
-      skip_space();
-      if (i_ < s_.size() && s_[i_] == '}')
-        return ++i_, v;
-      for (;;) {
-        skip_space();
-        if (i_ >= s_.size() || s_[i_] != '"')
-          fail("expected a string key");
-        std::string key = string();
-        skip_space();
-        if (i_ >= s_.size() || s_[i_] != ':')
-          fail("expected ':' after key \"" + key + "\"");
-        ++i_;
-        v.object.emplace_back(std::move(key), value(depth + 1));
-        skip_space();
-        if (i_ < s_.size() && s_[i_] == ',') {
-          ++i_;
-          continue;
-        }
-        if (i_ < s_.size() && s_[i_] == '}')
-          return ++i_, v;
-        fail("expected ',' or '}' in an object");
-      }
-    }
-    if (c == '[') {
-      v.kind = Json::kArray;
-      ++i_;
-      skip_space();
-      if (i_ < s_.size() && s_[i_] == ']')
-        return ++i_, v;
-      for (;;) {
-        v.array.push_back(value(depth + 1));
-        skip_space();
-        if (i_ < s_.size() && s_[i_] == ',') {
-          ++i_;
-          continue;
-        }
-        if (i_ < s_.size() && s_[i_] == ']')
-          return ++i_, v;
-        fail("expected ',' or ']' in an array");
-      }
-    }
-    if (c == '"') {
-      v.kind = Json::kString;
-      v.string = string();
-      return v;
-    }
-    if (literal("true") || literal("false")) {
-      v.kind = Json::kBool;
-      v.boolean = s_[i_ - 1] == 'e' && s_.compare(i_ - 4, 4, "true") == 0;
-      return v;
-    }
-    if (literal("null"))
-      return v;
-    if (c == '-' || (c >= '0' && c <= '9')) {
-      const std::size_t start = i_;
-      if (s_[i_] == '-')
-        ++i_;
-      auto digits = [&] {
-        const std::size_t d = i_;
-        while (i_ < s_.size() && s_[i_] >= '0' && s_[i_] <= '9')
-          ++i_;
-        return i_ > d;
-      };
-      if (!digits())
-        fail("expected digits");
-      if (i_ < s_.size() && s_[i_] == '.' && (++i_, !digits()))
-        fail("expected digits after '.'");
-      if (i_ < s_.size() && (s_[i_] == 'e' || s_[i_] == 'E')) {
-        ++i_;
-        if (i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-'))
-          ++i_;
-        if (!digits())
-          fail("expected digits in the exponent");
-      }
-      v.kind = Json::kNumber;
-      v.number = std::strtod(s_.substr(start, i_ - start).c_str(), nullptr);
-      return v;
-    }
-    fail(std::string("unexpected character '") + c + "'");
-  }
-  std::string string() {
-    ++i_;  // the opening quote
-    std::string out;
-    while (i_ < s_.size() && s_[i_] != '"') {
-      const char c = s_[i_++];
-      if (static_cast<unsigned char>(c) < 0x20)
-        fail("control character in a string");
-      if (c != '\\') {
-        out += c;
-        continue;
-      }
-      if (i_ >= s_.size())
-        break;
-      const char e = s_[i_++];
-      switch (e) {
-        case '"':
-        case '\\':
-        case '/':
-          out += e;
-          break;
-        case 'b':
-          out += '\b';
-          break;
-        case 'f':
-          out += '\f';
-          break;
-        case 'n':
-          out += '\n';
-          break;
-        case 'r':
-          out += '\r';
-          break;
-        case 't':
-          out += '\t';
-          break;
-        case 'u': {
-          if (i_ + 4 > s_.size() ||
-              !std::all_of(s_.begin() + long(i_), s_.begin() + long(i_) + 4, [](char h) {
-                return (h >= '0' && h <= '9') || (h >= 'a' && h <= 'f') || (h >= 'A' && h <= 'F');
-              }))
-            fail("\\u escape without four hex digits");
-          const unsigned long u = std::strtoul(s_.substr(i_, 4).c_str(), nullptr, 16);
-          i_ += 4;
-          if (u < 0x80) {  // enough for names and messages; other code points as UTF-8
-            out += char(u);
-          } else if (u < 0x800) {
-            out += char(0xC0 | (u >> 6)), out += char(0x80 | (u & 0x3F));
-          } else {
-            out += char(0xE0 | (u >> 12)), out += char(0x80 | ((u >> 6) & 0x3F)),
-                out += char(0x80 | (u & 0x3F));
-          }
-          break;
-        }
-        default:
-          fail(std::string("bad escape '\\") + e + "'");
-      }
-    }
-    if (i_ >= s_.size())
-      fail("unterminated string");
-    ++i_;
-    return out;
-  }
+}
 
-  const std::string& s_;
-  const std::string& path_;
-  std::size_t i_ = 0;
-};
+/// The member `key` of object `o`, or nullptr.
+const json* member(const json& o, const char* key) {
+  if (!o.is_object())
+    return nullptr;
+  const auto it = o.find(key);
+  return it == o.end() ? nullptr : &*it;
+}
 
 // One kernel benchmark: scalar/K/N:n or batch/K/{vehicle,epoch}/N:n/threads:t, then /real_time.
 struct Parsed {
@@ -260,12 +82,12 @@ double rank(const Parsed& p) {
 }  // namespace
 
 BenchJson parse_bench_json(const std::string& text, const std::string& path) {
-  const Json doc = Parser(text, path).document();
+  const json doc = parse_document(text, path);
   const auto field = [&](const std::string& f, const std::string& what) {
     return io::InputError(path + ": " + f + ": " + what);
   };
-  const Json* benchmarks = doc.kind == Json::kObject ? doc.get("benchmarks") : nullptr;
-  if (!benchmarks || benchmarks->kind != Json::kArray)
+  const json* benchmarks = member(doc, "benchmarks");
+  if (!benchmarks || !benchmarks->is_array())
     throw field("benchmarks",
                 "missing or not an array (not Google Benchmark JSON: write it with "
                 "strapbench_bench --benchmark_format=json or --benchmark_out=FILE)");
@@ -283,16 +105,17 @@ BenchJson parse_bench_json(const std::string& text, const std::string& path) {
     bool has_median = false;
   };
   std::map<std::string, Values> runs;
-  for (std::size_t i = 0; i < benchmarks->array.size(); ++i) {
-    const Json& b = benchmarks->array[i];
+  for (std::size_t i = 0; i < benchmarks->size(); ++i) {
+    const json& b = (*benchmarks)[i];
     const std::string at = "benchmarks[" + std::to_string(i) + "]";
-    if (b.kind != Json::kObject)
+    if (!b.is_object())
       throw field(at, "not an object");
-    const Json* name = b.get("name");
-    if (!name || name->kind != Json::kString)
+    const json* name_field = member(b, "name");
+    if (!name_field || !name_field->is_string())
       throw field(at + ".name", "missing or not a string");
-    const Json* run_name = b.get("run_name");
-    const std::string base = run_name && run_name->kind == Json::kString ? run_name->string : name->string;
+    const std::string name = name_field->get<std::string>();
+    const json* run_name = member(b, "run_name");
+    const std::string base = run_name && run_name->is_string() ? run_name->get<std::string>() : name;
     std::vector<std::string> parts = split(base);
     if (!parts.empty() && parts.back() == "real_time")
       parts.pop_back();
@@ -300,7 +123,7 @@ BenchJson parse_bench_json(const std::string& text, const std::string& path) {
     if (family == "limit" || family == "omp" || family == "eigen")
       continue;  // strapbench_bench's own, not a kernel's time
     if (family != "scalar" && family != "batch")
-      throw field(at + ".name", "'" + name->string +
+      throw field(at + ".name", "'" + name +
                                     "' is not a strapbench_bench benchmark (scalar/K/N:n, "
                                     "batch/K/{vehicle,epoch}/N:n/threads:t, eigen/, limit/, omp/)");
     Parsed p;
@@ -311,32 +134,32 @@ BenchJson parse_bench_json(const std::string& text, const std::string& path) {
                         (!p.batch || ((parts[2] == "vehicle" || parts[2] == "epoch") &&
                                       number_after(parts[4], "threads:", threads)));
     if (!shaped)
-      throw field(at + ".name", "'" + name->string + "' is not of the form " +
+      throw field(at + ".name", "'" + name + "' is not of the form " +
                                     (p.batch ? "batch/K/{vehicle,epoch}/N:n/threads:t" : "scalar/K/N:n"));
     p.kernel = parts[1];
     p.vehicle = !p.batch || parts[2] == "vehicle";
     p.threads = int(threads);
     if (!kernel_index.count(p.kernel))
-      throw field(at + ".name",
-                  "unknown kernel '" + p.kernel + "' in '" + name->string + "' (see strapbench kernels)");
-    const Json* err = b.get("error_occurred");
-    if (err && err->kind == Json::kBool && err->boolean)
+      throw field(at + ".name", "unknown kernel '" + p.kernel + "' in '" + name + "' (see strapbench kernels)");
+    const json* err = member(b, "error_occurred");
+    if (err && err->is_boolean() && err->get<bool>())
       continue;  // a skipped benchmark (SkipWithError) has no time
-    const Json* type = b.get("run_type");
-    const bool aggregate = type && type->kind == Json::kString && type->string == "aggregate";
-    const Json* agg = b.get("aggregate_name");
-    if (aggregate && !(agg && agg->kind == Json::kString && agg->string == "median"))
+    const json* type = member(b, "run_type");
+    const bool aggregate = type && type->is_string() && type->get<std::string>() == "aggregate";
+    const json* agg = member(b, "aggregate_name");
+    if (aggregate && !(agg && agg->is_string() && agg->get<std::string>() == "median"))
       continue;  // mean, stddev, cv: the median is the one taken
-    const Json* ns = b.get("ns/vstep");
-    if (!ns || ns->kind != Json::kNumber || !(std::isfinite(ns->number) && ns->number > 0))
-      throw field(at + ".ns/vstep", "missing, not a number or not positive in '" + name->string +
+    const json* ns_field = member(b, "ns/vstep");
+    const double ns = ns_field && ns_field->is_number() ? ns_field->get<double>() : 0.0;
+    if (!(std::isfinite(ns) && ns > 0))
+      throw field(at + ".ns/vstep", "missing, not a number or not positive in '" + name +
                                         "' (strapbench_bench sets it on every kernel benchmark)");
     Values& v = runs[base];
     v.p = p;
     if (aggregate)
-      v.median = ns->number, v.has_median = true;
+      v.median = ns, v.has_median = true;
     else
-      v.iterations.push_back(ns->number);
+      v.iterations.push_back(ns);
   }
   if (runs.empty())
     throw field("benchmarks", "no scalar/ or batch/ kernel benchmark with a time in it");
@@ -361,16 +184,14 @@ BenchJson parse_bench_json(const std::string& text, const std::string& path) {
       (v.p.batch ? out.batch : out.scalar)[k] = {base, ns};
     }
   }
-  const Json* ctx = doc.get("context");
+  const json* ctx = member(doc, "context");
   auto text_of = [&](const char* key) {
-    const Json* j = ctx && ctx->kind == Json::kObject ? ctx->get(key) : nullptr;
-    if (!j)
-      return std::string();
-    if (j->kind == Json::kString)
-      return j->string;
-    if (j->kind == Json::kNumber) {
+    const json* j = ctx ? member(*ctx, key) : nullptr;
+    if (j && j->is_string())
+      return j->get<std::string>();
+    if (j && j->is_number()) {
       std::ostringstream o;
-      o << j->number;
+      o << j->get<double>();
       return o.str();
     }
     return std::string();

@@ -69,11 +69,13 @@ TEST(BenchJson, EachBadInputNamesTheFileAndTheField) {
   const struct {
     std::string text, message;
   } bad[] = {
-      {"{\"benchmarks\": [", "b.json:1:17: not JSON: unexpected end of the file"},
-      {"{\"benchmarks\": []}\n,", "b.json:2:1: not JSON: text after the JSON value"},
+      {"{\"benchmarks\": [", "b.json:1:17: not JSON: syntax error while parsing value - unexpected end of input"},
+      {"{\"benchmarks\": []}\n,", "b.json:2:1: not JSON: syntax error while parsing value - unexpected ','; "
+                                "expected end of input"},
       {"[1, 2]", "b.json: benchmarks: missing or not an array"},
       {"{\"benchmarks\": [{\"name\": \"\\u12zz\"}]}",
-       "b.json:1:29: not JSON: \\u escape without four hex digits"},
+       "b.json:1:31: not JSON: syntax error while parsing value - invalid string: '\\u' must be followed by 4 hex "
+       "digits"},
       {file(entry("scalar/nosuch/N:4096/real_time", 1.0)),
        "b.json: benchmarks[0].name: unknown kernel 'nosuch' in 'scalar/nosuch/N:4096/real_time'"},
       {file(entry("BM_memcpy/32k", 1.0)),

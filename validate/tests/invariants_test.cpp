@@ -22,7 +22,7 @@
 namespace strapbench {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(STRAPBENCH_ASAN)  // strapbench/lane/lane.hpp
 constexpr long kSamples = 102'400;  // a multiple of 4 · 16: dcm4-exp3-ortho16 ends on a re-orthonormalization
 #else
 constexpr long kSamples = 1'000'000;  // 250 000 four-sample updates, a multiple of 16

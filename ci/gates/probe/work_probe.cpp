@@ -6,8 +6,8 @@
 //   --census NAME                           "flops transcendentals" per navigation update
 //   --run NAME --mode scalar|batched --repeat R
 //                                           R passes of 16 epochs over 64 vehicles (1 thread)
-// Built with STRAPBENCH_PROBE_SELFTEST = 1 or 2 it also has the test-only kernel `selftest-seed` (2: with
-// about 10% more work), the work gate's self-test (ci/gates/tests).
+// Built with STRAPBENCH_PROBE_SELFTEST = 1 or 2 it has instead the test-only kernel `selftest-seed` alone (2:
+// with about 10% more work), the work gate's self-test (ci/gates/tests).
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -49,11 +49,14 @@ struct SelftestSeed {
 };
 #endif
 
+/// The catalogue; the self-test's probes hold `selftest-seed` alone (the self-test gates nothing else, and a
+/// probe of one kernel compiles in a fraction of the time).
 template <class F>
 void each_kernel(F&& f) {
-  for_each_kernel(f);
 #if defined(STRAPBENCH_PROBE_SELFTEST) && STRAPBENCH_PROBE_SELFTEST > 0
   f.template operator()<SelftestSeed>();
+#else
+  for_each_kernel(f);
 #endif
 }
 

@@ -1,12 +1,13 @@
 strapbench_add_test(NAME gates_compare_test SOURCES compare_test.cpp LIBS strapbench_gates LABELS unit)
 strapbench_add_test(NAME gates_accuracy_selftest SOURCES accuracy_selftest.cpp LIBS strapbench_gates
-                    LABELS validation)
+                    LABELS validation SLOW)
 target_compile_definitions(gates_accuracy_selftest PRIVATE
                            STRAPBENCH_ACCURACY_BASELINE="${PROJECT_SOURCE_DIR}/ci/baselines/accuracy.json")
 
 # The work gate's self-test: a test-only kernel, plain and with ~10% more work (a compile-time switch).
 strapbench_add_probe(gates_probe_plain 1)
 strapbench_add_probe(gates_probe_heavy 2)
+add_dependencies(strapbench_lanes_checks gates_probe_plain gates_probe_heavy)
 find_program(STRAPBENCH_TEST_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(STRAPBENCH_VALGRIND valgrind)
 if(STRAPBENCH_TEST_PYTHON3)
@@ -20,7 +21,7 @@ if(STRAPBENCH_TEST_PYTHON3)
     add_test(NAME gates_work_selftest_${mode}
              COMMAND ${STRAPBENCH_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/work_selftest.py $<TARGET_FILE:strapbench>
                      $<TARGET_FILE:gates_probe_plain> $<TARGET_FILE:gates_probe_heavy> ${mode})
-    set_tests_properties(gates_work_selftest_${mode} PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 600)
+    set_tests_properties(gates_work_selftest_${mode} PROPERTIES LABELS "validation;fast" SKIP_RETURN_CODE 77 TIMEOUT 600)
   endforeach()
   add_test(NAME gates_cli_test COMMAND ${STRAPBENCH_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
                                        $<TARGET_FILE:strapbench> ${PROJECT_SOURCE_DIR}/ci/baselines/accuracy.json)

@@ -17,10 +17,20 @@
 
 #include <xsimd/xsimd.hpp>
 
+/// Whether this translation unit is built with AddressSanitizer (GCC defines __SANITIZE_ADDRESS__; Clang 14
+/// answers __has_feature only).
+#if defined(__SANITIZE_ADDRESS__)
+#define STRAPBENCH_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define STRAPBENCH_ASAN 1
+#endif
+#endif
+
 /// Inline everything a hot loop calls (GCC's inliner otherwise leaves the kernels' helpers as calls that
 /// pass every lane value through the stack). Dropped under AddressSanitizer, where a
 /// fully inlined, instrumented body per kernel costs minutes of compile time and tests nothing more.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(STRAPBENCH_ASAN)
 #define STRAPBENCH_FLATTEN
 #else
 #define STRAPBENCH_FLATTEN [[gnu::flatten]]
@@ -29,7 +39,7 @@
 /// `#pragma GCC unroll n` for the short fixed-trip loops of the polynomial schemes; dropped under
 /// AddressSanitizer too, whose instrumentation keeps GCC from unrolling them (it then warns "ignoring loop
 /// annotation" for every instantiation).
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(STRAPBENCH_ASAN)
 #define STRAPBENCH_UNROLL(n)
 #else
 #define STRAPBENCH_PRAGMA(x) _Pragma(#x)

@@ -1,8 +1,7 @@
 // Timings from a strapbench_bench run: the Google Benchmark JSON it writes (--benchmark_format=json, or
 // --benchmark_out=FILE), read for each catalogue kernel's scalar and batched time per vehicle-step (the
-// `ns/vstep` counter of scalar/K/N:n and batch/K/{vehicle,epoch}/N:n/threads:t; bench/README.md). A small
-// reader of the JSON grammar (RFC 8259) rather than a library: the report needs a handful of fields, and
-// every error must name the file, the place and the field.
+// `ns/vstep` counter of scalar/K/N:n and batch/K/{vehicle,epoch}/N:n/threads:t; bench/README.md). Parsed
+// by nlohmann_json; every error names the file and the place (line:column) or the field.
 #pragma once
 
 #include <string>
