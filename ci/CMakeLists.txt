@@ -4,7 +4,7 @@
 add_executable(strapbench_golden golden/golden.cpp)
 # Built as the engine is, so that the hashes cover the scheduled code (cmake/strapbenchOptions.cmake).
 set_source_files_properties(golden/golden.cpp PROPERTIES COMPILE_OPTIONS "${STRAPBENCH_ENGINE_SCHED_FLAGS}")
-target_link_libraries(strapbench_golden PRIVATE strapbench::kernels strapbench::io strapbench::reference strapbench::montecarlo_driver
+target_link_libraries(strapbench_golden PRIVATE strapbench::engine strapbench::io strapbench::reference strapbench::montecarlo_driver
                                                 OpenMP::OpenMP_CXX strapbench_options)
 if(STRAPBENCH_BUILD_TESTS)
   add_test(NAME ci_golden_hashes COMMAND strapbench_golden --check ${CMAKE_CURRENT_SOURCE_DIR}/golden/hashes.txt)

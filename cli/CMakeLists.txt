@@ -10,7 +10,7 @@ target_link_libraries(strapbench PRIVATE strapbench_cli_args strapbench::io stra
 # propagate: the batch engine, threaded with OpenMP.
 target_sources(strapbench PRIVATE cmd_propagate.cpp)
 set_source_files_properties(cmd_propagate.cpp PROPERTIES COMPILE_OPTIONS "${STRAPBENCH_ENGINE_SCHED_FLAGS}")
-target_link_libraries(strapbench PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(strapbench PRIVATE strapbench::engine OpenMP::OpenMP_CXX)
 # report: the build it states, and the plotting script it runs (with Debian's python3, which has matplotlib).
 target_compile_definitions(strapbench PRIVATE STRAPBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                            STRAPBENCH_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/validate/plot_report.py"

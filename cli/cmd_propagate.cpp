@@ -17,7 +17,7 @@
 #include "commands.hpp"
 #include "memory.hpp"
 #include "pole.hpp"
-#include "strapbench/batch/vehicle_batch.hpp"
+#include "strapbench/engine/catalogue_batches.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
 #include "strapbench/io/nav_file.hpp"

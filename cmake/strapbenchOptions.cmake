@@ -45,5 +45,12 @@ function(strapbench_add_test)
   if("lanes" IN_LIST T_LABELS)
     add_dependencies(strapbench_lanes_checks ${T_NAME})
   endif()
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60)
+  # The labels, set by a CTest script read after the discovered tests' (gtest_discover_tests' PROPERTIES
+  # would split a list of labels into properties of their own); nothing when the executable is not built.
+  set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${T_NAME}_labels.cmake)
+  file(WRITE ${labels_file} "if(DEFINED ${T_NAME}_TESTS)\n"
+                            "  set_tests_properties(\${${T_NAME}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\n"
+                            "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
 endfunction()

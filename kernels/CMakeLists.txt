@@ -30,6 +30,8 @@ add_library(strapbench_eigen_baseline INTERFACE)
 target_include_directories(strapbench_eigen_baseline INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/baseline)
 target_link_libraries(strapbench_eigen_baseline INTERFACE Eigen3::Eigen)
 
+add_subdirectory(engine)
+
 if(STRAPBENCH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

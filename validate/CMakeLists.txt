@@ -10,7 +10,7 @@ add_library(strapbench_validate STATIC
 add_library(strapbench::validate ALIAS strapbench_validate)
 target_include_directories(strapbench_validate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(strapbench_validate PUBLIC strapbench::io strapbench::kernels strapbench::reference
-                      PRIVATE strapbench::census strapbench::errorstate strapbench_options OpenMP::OpenMP_CXX
+                      PRIVATE strapbench::census strapbench::errorstate strapbench::engine strapbench_options OpenMP::OpenMP_CXX
                               nlohmann_json::nlohmann_json)
 
 if(STRAPBENCH_BUILD_TESTS)

@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "strapbench/batch/vehicle_batch.hpp"
+#include "strapbench/engine/catalogue_batches.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
 #include "strapbench/io/nav_file.hpp"

@@ -5,7 +5,7 @@ strapbench_add_test(NAME kernels_earth_test SOURCES earth_test.cpp LIBS ${_libs}
 strapbench_add_test(NAME kernels_convert_test SOURCES convert_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_seed_test SOURCES seed_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_seed_lanes_test SOURCES seed_lanes_test.cpp LIBS ${_libs} LABELS unit lanes)
-strapbench_add_test(NAME kernels_batch_test SOURCES batch_test.cpp LIBS ${_libs} OpenMP::OpenMP_CXX LABELS unit lanes)
+strapbench_add_test(NAME kernels_batch_test SOURCES batch_test.cpp LIBS ${_libs} strapbench::engine LABELS unit lanes)
 # The engine's scheduling flags (cmake/strapbenchOptions.cmake): scalar = batch bit for bit in that code too.
 set_source_files_properties(batch_test.cpp PROPERTIES COMPILE_OPTIONS "${STRAPBENCH_ENGINE_SCHED_FLAGS}")
 

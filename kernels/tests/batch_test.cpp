@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "strapbench/batch/vehicle_batch.hpp"
 #include "strapbench/convert/attitude.hpp"
+#include "strapbench/engine/catalogue_batches.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 #include "strapbench/run/mechanize.hpp"
 

@@ -5,8 +5,8 @@
 #include <array>
 #include <chrono>
 
-#include "strapbench/batch/vehicle_batch.hpp"
 #include "strapbench/census/counting.hpp"
+#include "strapbench/engine/catalogue_batches.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 #include "strapbench/validate/kernel_table.hpp"
 

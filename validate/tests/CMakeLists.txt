@@ -9,7 +9,7 @@ strapbench_add_test(NAME validate_invariants_test SOURCES invariants_test.cpp
 strapbench_add_test(NAME validate_order_fit_test SOURCES order_fit_test.cpp LIBS strapbench::validate LABELS unit)
 strapbench_add_test(NAME validate_matrix_test SOURCES matrix_test.cpp LIBS strapbench::validate LABELS validation)
 strapbench_add_test(NAME validate_bench_json_test SOURCES bench_json_test.cpp LIBS strapbench::validate LABELS unit)
-strapbench_add_test(NAME validate_lanes_test SOURCES lanes_test.cpp LIBS strapbench::validate LABELS validation lanes)
+strapbench_add_test(NAME validate_lanes_test SOURCES lanes_test.cpp LIBS strapbench::validate LABELS validation)
 
 # `strapbench report` end to end, and the plotting script, with Debian's python3 (the tests need only its
 # standard library; the plot test is skipped, exit 77, when matplotlib is missing).

@@ -166,95 +166,7 @@ class VehicleBatch {
   /// through the stack (2-3x slower). A range rather than one pack per call, because the flattened body
   /// starts by materialising its constants (a few hundred cycles): paid once per range.
   STRAPBENCH_FLATTEN void advance_packs(std::size_t first, std::size_t last, const IncrementBlock& in,
-                                        std::size_t first_epoch, std::size_t epochs) {
-    const std::size_t pitch = in.sample_pitch();
-    const std::size_t epoch_doubles = pitch * kSamples;
-    constexpr std::size_t kLine = 64 / sizeof(double);
-    const auto prefetch_increments = [&](const double* at, std::size_t n_epochs) {
-      for (std::size_t d = 0; d < n_epochs * epoch_doubles; d += kLine)
-        __builtin_prefetch(at + d, 0);
-    };
-    const int rows = fields_ + 1;  // the state's rows and the non-finite word
-    const auto prefetch_rows = [&](std::size_t p) {
-      const double* base = states_.data() + p * kPack;
-      for (int j = 0; j < rows; ++j)
-        __builtin_prefetch(base + std::size_t(j) * stride_, 1);
-    };
-    // Software prefetch, because the out-of-order window holds less than one step, so a load issued by the
-    // step itself would wait the whole memory latency, and the hardware prefetchers stop at 4 KiB pages
-    // (a four-sample pack-step reads 28 lines) and cannot follow the 38 state rows (38 pages apart at
-    // N = 10^6).
-    // A run over the whole block (vehicle-major) reads its packs' increments as one stream: pack p's last
-    // sample is followed in memory by pack p + 1's first. Each epoch asks for the one kStream epochs on,
-    // across pack boundaries, so the requests in flight stay few and even; the next pack's state rows are
-    // asked for at each pack's start. Against the burst this replaced (the rows and also the next pack's
-    // first 4 epochs of increments at each pack's start, then 2 epochs ahead within the pack: 38 + 112
-    // requests at once for quat4), one thread, the bench workload, old and new engine interleaved in one
-    // process (medians of 3-15 rounds): N = 10^6 quat4 1.165x, dcm4-exact 1.134x, seed 1.048x; N = 4096
-    // quat4 1.018x, seed 1.001-1.008x (two threads 0.986-0.994x). Reading the block alone ran at 35-42 GB/s
-    // against the kernels' 5-13 GB/s: the prefetch's timing, not the bandwidth, was what cost. Spreading
-    // the rows over the epochs too gained <= 1.5% at N = 10^6 and cost the seed 1.6-1.9% at N = 4096; four
-    // epochs ahead instead of two gave the same within 1%.
-    // Other runs (a step, or a part of the block) keep the burst and stream within each pack only: their
-    // packs' increments are not contiguous, and a step has one epoch to spread over.
-    constexpr std::size_t kAhead = 4, kStream = 2;
-    // A staged kernel copies each pack's increments, kStageDoubles (32 KiB) at a time, into `stage` and
-    // reads them from there, with no prefetch of them at all: `taylor4`'s step reading its block straight
-    // from memory lost ~140 ns per pack-step at N = 262144 (9.3 against 11.1 M/s from an L1-resident pack),
-    // whatever the prefetch scheme, and its staged copy runs 10.2 (bench/README, "`taylor4` at N = 10^6").
-    // The copy's loads are many and independent, so its misses overlap; the step's own were not hidden.
-    // A lighter step cannot pay for the copy (quat4 staged: 54 against 64 M/s at N = 4096), hence the
-    // kernel's choice. One epoch (a step) is not staged: its copy has no more misses to overlap than the
-    // step's own loads (taylor4 0.93x at N = 10^6).
-    constexpr bool kStage = stages_increments<K>();
-    constexpr std::size_t kStageDoubles = 4096;
-    const bool staged = kStage && !in.is_shared() && epochs > 1 && epoch_doubles <= kStageDoubles;
-    const std::size_t stage_epochs = staged ? kStageDoubles / epoch_doubles : 0;
-    alignas(64) std::array<double, kStage ? kStageDoubles : 1> stage;
-    const bool one_stream =
-        !staged && first_epoch == 0 && epochs == in.epochs() && !in.is_shared() && first < last;
-    const double* stream_end = one_stream ? in.pack_samples(last - 1, 0) + in.samples() * pitch : nullptr;
-    std::array<Increment<Batch>, kSamples> m;
-    NavState<Batch> s;
-    for (std::size_t p = first; p < last; ++p) {
-      const bool next = p + 1 < last;
-      if (next)
-        prefetch_rows(p + 1);
-      if (next && !one_stream && !staged)
-        prefetch_increments(in.pack_samples(p + 1, first_epoch * kSamples), std::min(epochs, kAhead));
-      double* base = states_.data() + p * kPack;
-      load_pack(s, base, stride_);
-      Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
-      const double* const block = in.pack_samples(p, first_epoch * kSamples);
-      const double* src = block;
-      // Where the stream ends: the range's last increment, or this pack's last one of the run.
-      const double* end = one_stream ? stream_end : src + epochs * epoch_doubles;
-      for (std::size_t e = 0; e < epochs; ++e) {
-        if (staged) {
-          if (e % stage_epochs == 0) {
-            // Lanes, not memcpy: glibc picks its copy by CPU, and the work gate counts these instructions.
-            // The empty asm keeps GCC from turning the loop back into a memcpy call.
-            const std::size_t n = std::min(stage_epochs, epochs - e) * epoch_doubles;
-            const double* from = block + e * epoch_doubles;
-            for (std::size_t d = 0; d < n; d += kPack) {
-              Batch::load_aligned(from + d).store_aligned(stage.data() + d);
-              asm volatile("" ::: "memory");
-            }
-            src = stage.data();
-          }
-        } else if (std::size_t(end - src) >= (kStream + 1) * epoch_doubles) {
-          prefetch_increments(src + kStream * epoch_doubles, 1);
-        }
-        for (int k = 0; k < kSamples; ++k, src += pitch)
-          load_pack(m[k], src, kPack);
-        bad += std::apply([](auto&... x) { return nonfinite_probe(x...); }, m);
-        K::template step<Batch>(s, std::span<const Increment<Batch>, kSamples>(m));
-      }
-      store_pack(s, base, stride_);
-      bad += nonfinite_probe(s);
-      bad.store_aligned(base + std::size_t(fields_) * stride_);
-    }
-  }
+                                        std::size_t first_epoch, std::size_t epochs);
 
   /// Threads a step or run of this batch uses: the option, capped so that each has min_packs_per_thread.
   int thread_count() const {
@@ -275,63 +187,162 @@ class VehicleBatch {
     return states_.data() + std::size_t(fields_) * stride_;
   }
 
-  void advance(const IncrementBlock& in, std::size_t first_epoch, std::size_t epochs) {
-    assert(in.vehicles() == n_ && in.samples_per_epoch() == kSamples && first_epoch + epochs <= in.epochs());
-    const std::size_t np = packs();
-    const int threads = thread_count();
-    if (threads == 1) {  // no parallel region at all: even a team of one costs a microsecond or two
-      advance_packs(0, np, in, first_epoch, epochs);
-      return;
-    }
-    // Contiguous runs of packs, handed out as threads ask: every pack costs the same, but the cores of a
-    // shared machine do not run at the same speed (a neighbour, an interrupt, a thread woken later), and
-    // with equal static ranges the slowest core sets the time.
-    if (opt_.chunks_per_thread <= 0) {
-      // A share each of all but a reserve of np / 16 packs, then guided over the reserve: each grab half the
-      // asking thread's share of what remains, down to a pack, so no thread waits long at the end. A grab
-      // costs ~1-2 us (a contended atomic, the body's constants, a range's first pack not prefetched), so
-      // their number is what the schedule sets: guided from the start makes 23 grabs at N = 4096 (512 packs,
-      // two threads) and 15 at N = 512, this 15 and 6.
-      // The reserve absorbs a thread that starts late (a passive worker wakes ~16 us after the fork, ~5% of
-      // a 16-epoch run at N = 4096) or runs slow, up to about a sixteenth of the work; a core slowed more
-      // than that over a whole call sets the time (guided from the start would rebalance it; so does
-      // chunks_per_thread = k, at k grabs per thread).
-      // Against guided from the start, 2 threads, vehicle-major, alternating calls in one process (medians
-      // of 300 x 3), 2-core AMD EPYC (Zen 5): seed N = 4096 1.019-1.025x (two threads 1.99-2.01x one,
-      // against 1.94-1.98x), quat4 1.014-1.02x, seed N = 512 1.12-1.13x, N = 10^6 1.005-1.008x; with
-      // OMP_WAIT_POLICY=passive seed N = 4096 1.04-1.07x, N = 512 1.17-1.2x.
-      const std::size_t reserve = np / 16, T = std::size_t(threads);
-      const std::size_t share = std::max<std::size_t>(1, (np - reserve) / T);
-      std::atomic<std::size_t> next{0};
-#pragma omp parallel num_threads(threads)
-      for (;;) {
-        std::size_t lo = next.load(std::memory_order_relaxed), take = 0;
-        do {
-          if (lo >= np)
-            break;
-          // Never past np: the T shares end at T * share <= np - reserve (or share is 1, and lo < np).
-          take = lo + share <= T * share ? share : std::max<std::size_t>(1, (np - lo) / (2 * T));
-        } while (!next.compare_exchange_weak(lo, lo + take, std::memory_order_relaxed));
-        if (lo >= np)
-          break;
-        advance_packs(lo, lo + take, in, first_epoch, epochs);
-      }
-      return;
-    }
-    const std::size_t per_chunk =
-        std::max<std::size_t>(1, np / (std::size_t(threads) * std::size_t(opt_.chunks_per_thread)));
-    const long chunks = long((np + per_chunk - 1) / per_chunk);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (long c = 0; c < chunks; ++c) {
-      const std::size_t p0 = std::size_t(c) * per_chunk;
-      advance_packs(p0, std::min(np, p0 + per_chunk), in, first_epoch, epochs);
-    }
-  }
+  void advance(const IncrementBlock& in, std::size_t first_epoch, std::size_t epochs);
 
   std::size_t n_, stride_;
   int fields_;
   BatchOptions opt_;
   AlignedDoubles states_;
 };
+
+// The two members that run kernel K, defined outside the class so that they are not inline: a translation
+// unit that declares `extern template class VehicleBatch<K>` (strapbench/engine/catalogue_batches.hpp) then
+// calls the one instantiation strapbench::engine compiled instead of compiling its own.
+
+template <class K>
+void VehicleBatch<K>::advance_packs(std::size_t first, std::size_t last, const IncrementBlock& in,
+                                    std::size_t first_epoch, std::size_t epochs) {
+  const std::size_t pitch = in.sample_pitch();
+  const std::size_t epoch_doubles = pitch * kSamples;
+  constexpr std::size_t kLine = 64 / sizeof(double);
+  const auto prefetch_increments = [&](const double* at, std::size_t n_epochs) {
+    for (std::size_t d = 0; d < n_epochs * epoch_doubles; d += kLine)
+      __builtin_prefetch(at + d, 0);
+  };
+  const int rows = fields_ + 1;  // the state's rows and the non-finite word
+  const auto prefetch_rows = [&](std::size_t p) {
+    const double* base = states_.data() + p * kPack;
+    for (int j = 0; j < rows; ++j)
+      __builtin_prefetch(base + std::size_t(j) * stride_, 1);
+  };
+  // Software prefetch, because the out-of-order window holds less than one step, so a load issued by the
+  // step itself would wait the whole memory latency, and the hardware prefetchers stop at 4 KiB pages
+  // (a four-sample pack-step reads 28 lines) and cannot follow the 38 state rows (38 pages apart at
+  // N = 10^6).
+  // A run over the whole block (vehicle-major) reads its packs' increments as one stream: pack p's last
+  // sample is followed in memory by pack p + 1's first. Each epoch asks for the one kStream epochs on,
+  // across pack boundaries, so the requests in flight stay few and even; the next pack's state rows are
+  // asked for at each pack's start. Against the burst this replaced (the rows and also the next pack's
+  // first 4 epochs of increments at each pack's start, then 2 epochs ahead within the pack: 38 + 112
+  // requests at once for quat4), one thread, the bench workload, old and new engine interleaved in one
+  // process (medians of 3-15 rounds): N = 10^6 quat4 1.165x, dcm4-exact 1.134x, seed 1.048x; N = 4096
+  // quat4 1.018x, seed 1.001-1.008x (two threads 0.986-0.994x). Reading the block alone ran at 35-42 GB/s
+  // against the kernels' 5-13 GB/s: the prefetch's timing, not the bandwidth, was what cost. Spreading
+  // the rows over the epochs too gained <= 1.5% at N = 10^6 and cost the seed 1.6-1.9% at N = 4096; four
+  // epochs ahead instead of two gave the same within 1%.
+  // Other runs (a step, or a part of the block) keep the burst and stream within each pack only: their
+  // packs' increments are not contiguous, and a step has one epoch to spread over.
+  constexpr std::size_t kAhead = 4, kStream = 2;
+  // A staged kernel copies each pack's increments, kStageDoubles (32 KiB) at a time, into `stage` and
+  // reads them from there, with no prefetch of them at all: `taylor4`'s step reading its block straight
+  // from memory lost ~140 ns per pack-step at N = 262144 (9.3 against 11.1 M/s from an L1-resident pack),
+  // whatever the prefetch scheme, and its staged copy runs 10.2 (bench/README, "`taylor4` at N = 10^6").
+  // The copy's loads are many and independent, so its misses overlap; the step's own were not hidden.
+  // A lighter step cannot pay for the copy (quat4 staged: 54 against 64 M/s at N = 4096), hence the
+  // kernel's choice. One epoch (a step) is not staged: its copy has no more misses to overlap than the
+  // step's own loads (taylor4 0.93x at N = 10^6).
+  constexpr bool kStage = stages_increments<K>();
+  constexpr std::size_t kStageDoubles = 4096;
+  const bool staged = kStage && !in.is_shared() && epochs > 1 && epoch_doubles <= kStageDoubles;
+  const std::size_t stage_epochs = staged ? kStageDoubles / epoch_doubles : 0;
+  alignas(64) std::array<double, kStage ? kStageDoubles : 1> stage;
+  const bool one_stream =
+      !staged && first_epoch == 0 && epochs == in.epochs() && !in.is_shared() && first < last;
+  const double* stream_end = one_stream ? in.pack_samples(last - 1, 0) + in.samples() * pitch : nullptr;
+  std::array<Increment<Batch>, kSamples> m;
+  NavState<Batch> s;
+  for (std::size_t p = first; p < last; ++p) {
+    const bool next = p + 1 < last;
+    if (next)
+      prefetch_rows(p + 1);
+    if (next && !one_stream && !staged)
+      prefetch_increments(in.pack_samples(p + 1, first_epoch * kSamples), std::min(epochs, kAhead));
+    double* base = states_.data() + p * kPack;
+    load_pack(s, base, stride_);
+    Batch bad = Batch::load_aligned(base + std::size_t(fields_) * stride_);
+    const double* const block = in.pack_samples(p, first_epoch * kSamples);
+    const double* src = block;
+    // Where the stream ends: the range's last increment, or this pack's last one of the run.
+    const double* end = one_stream ? stream_end : src + epochs * epoch_doubles;
+    for (std::size_t e = 0; e < epochs; ++e) {
+      if (staged) {
+        if (e % stage_epochs == 0) {
+          // Lanes, not memcpy: glibc picks its copy by CPU, and the work gate counts these instructions.
+          // The empty asm keeps GCC from turning the loop back into a memcpy call.
+          const std::size_t n = std::min(stage_epochs, epochs - e) * epoch_doubles;
+          const double* from = block + e * epoch_doubles;
+          for (std::size_t d = 0; d < n; d += kPack) {
+            Batch::load_aligned(from + d).store_aligned(stage.data() + d);
+            asm volatile("" ::: "memory");
+          }
+          src = stage.data();
+        }
+      } else if (std::size_t(end - src) >= (kStream + 1) * epoch_doubles) {
+        prefetch_increments(src + kStream * epoch_doubles, 1);
+      }
+      for (int k = 0; k < kSamples; ++k, src += pitch)
+        load_pack(m[k], src, kPack);
+      bad += std::apply([](auto&... x) { return nonfinite_probe(x...); }, m);
+      K::template step<Batch>(s, std::span<const Increment<Batch>, kSamples>(m));
+    }
+    store_pack(s, base, stride_);
+    bad += nonfinite_probe(s);
+    bad.store_aligned(base + std::size_t(fields_) * stride_);
+  }
+}
+
+template <class K>
+void VehicleBatch<K>::advance(const IncrementBlock& in, std::size_t first_epoch, std::size_t epochs) {
+  assert(in.vehicles() == n_ && in.samples_per_epoch() == kSamples && first_epoch + epochs <= in.epochs());
+  const std::size_t np = packs();
+  const int threads = thread_count();
+  if (threads == 1) {  // no parallel region at all: even a team of one costs a microsecond or two
+    advance_packs(0, np, in, first_epoch, epochs);
+    return;
+  }
+  // Contiguous runs of packs, handed out as threads ask: every pack costs the same, but the cores of a
+  // shared machine do not run at the same speed (a neighbour, an interrupt, a thread woken later), and
+  // with equal static ranges the slowest core sets the time.
+  if (opt_.chunks_per_thread <= 0) {
+    // A share each of all but a reserve of np / 16 packs, then guided over the reserve: each grab half the
+    // asking thread's share of what remains, down to a pack, so no thread waits long at the end. A grab
+    // costs ~1-2 us (a contended atomic, the body's constants, a range's first pack not prefetched), so
+    // their number is what the schedule sets: guided from the start makes 23 grabs at N = 4096 (512 packs,
+    // two threads) and 15 at N = 512, this 15 and 6.
+    // The reserve absorbs a thread that starts late (a passive worker wakes ~16 us after the fork, ~5% of
+    // a 16-epoch run at N = 4096) or runs slow, up to about a sixteenth of the work; a core slowed more
+    // than that over a whole call sets the time (guided from the start would rebalance it; so does
+    // chunks_per_thread = k, at k grabs per thread).
+    // Against guided from the start, 2 threads, vehicle-major, alternating calls in one process (medians
+    // of 300 x 3), 2-core AMD EPYC (Zen 5): seed N = 4096 1.019-1.025x (two threads 1.99-2.01x one,
+    // against 1.94-1.98x), quat4 1.014-1.02x, seed N = 512 1.12-1.13x, N = 10^6 1.005-1.008x; with
+    // OMP_WAIT_POLICY=passive seed N = 4096 1.04-1.07x, N = 512 1.17-1.2x.
+    const std::size_t reserve = np / 16, T = std::size_t(threads);
+    const std::size_t share = std::max<std::size_t>(1, (np - reserve) / T);
+    std::atomic<std::size_t> next{0};
+#pragma omp parallel num_threads(threads)
+    for (;;) {
+      std::size_t lo = next.load(std::memory_order_relaxed), take = 0;
+      do {
+        if (lo >= np)
+          break;
+        // Never past np: the T shares end at T * share <= np - reserve (or share is 1, and lo < np).
+        take = lo + share <= T * share ? share : std::max<std::size_t>(1, (np - lo) / (2 * T));
+      } while (!next.compare_exchange_weak(lo, lo + take, std::memory_order_relaxed));
+      if (lo >= np)
+        break;
+      advance_packs(lo, lo + take, in, first_epoch, epochs);
+    }
+    return;
+  }
+  const std::size_t per_chunk =
+      std::max<std::size_t>(1, np / (std::size_t(threads) * std::size_t(opt_.chunks_per_thread)));
+  const long chunks = long((np + per_chunk - 1) / per_chunk);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (long c = 0; c < chunks; ++c) {
+    const std::size_t p0 = std::size_t(c) * per_chunk;
+    advance_packs(p0, std::min(np, p0 + per_chunk), in, first_epoch, epochs);
+  }
+}
 
 }  // namespace strapbench::batch

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "strapbench/batch/vehicle_batch.hpp"
+#include "strapbench/engine/catalogue_batches.hpp"
 #include "strapbench/validate/nav_metrics.hpp"
 
 namespace strapbench::validate {
