@@ -15,6 +15,7 @@
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -501,45 +502,65 @@ void register_all(std::map<std::string, std::string>& context) {
   });
 }
 
+/// The bench's own flags; every other argument (Google Benchmark's --benchmark_*) passes through to it.
+struct BenchFlags {
+  bool skip_limits = false, full = false, targets = false;
+  std::string inject;             ///< --inject_slowdown=KERNEL:FRACTION
+  std::vector<std::string> rest;  ///< for benchmark::Initialize, argv[0] first
+};
+
+/// Reads the bench's flags; false (after the message) when they are malformed: exit 2.
+bool read_flags(int argc, char** argv, BenchFlags& flags) {
+  CLI::App app;
+  app.set_help_flag();  // --help is Google Benchmark's
+  app.allow_extras();
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.add_flag("--skip_limits", flags.skip_limits, "no FMA-peak and triad runs first");
+  app.add_option("--inject_slowdown", flags.inject, "KERNEL:FRACTION (see Injection)");
+  app.add_flag("--full", flags.full, "the whole sweep instead of the preset");
+  app.add_flag("--targets", flags.targets, "the speed targets (targets.hpp)");
+  std::vector<std::string> args;  // CLI11 takes them last first
+  for (int i = argc - 1; i >= 1; --i)
+    args.emplace_back(argv[i]);
+  try {
+    app.parse(std::move(args));
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "strapbench_bench: %s\n", e.what());
+    return false;
+  }
+  flags.rest = app.remaining();
+  flags.rest.insert(flags.rest.begin(), argv[0]);
+  if (app.count("--inject_slowdown") == 0)
+    return true;
+  const char* spec = flags.inject.c_str();
+  const char* colon = std::strchr(spec, ':');
+  char* end = nullptr;
+  const double f = colon ? std::strtod(colon + 1, &end) : -1.0;
+  if (!colon || colon == spec || *end != '\0' || !(f >= 0.0 && f <= 1.0)) {
+    std::fprintf(stderr,
+                 "strapbench_bench: --inject_slowdown=%s: must be KERNEL:FRACTION, 0 <= FRACTION <= 1\n",
+                 spec);
+    return false;
+  }
+  g_inject = {std::string(spec, colon), f};
+  return true;
+}
+
 }  // namespace
 }  // namespace strapbench::bench
 
 int main(int argc, char** argv) {
   using namespace strapbench::bench;
+  BenchFlags flags;
+  if (!read_flags(argc, argv, flags))
+    return 2;
+  const bool full = flags.full, targets = flags.targets, skip_limits = flags.skip_limits;
+  bool filtered = false, repeated = false;
   std::vector<char*> args;
-  bool full = false, filtered = false, targets = false, repeated = false, skip_limits = false;
-  for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--skip_limits") == 0) {  // no FMA-peak and triad runs first (1-2 s)
-      skip_limits = true;
-      continue;
-    }
-    if (std::strncmp(argv[i], "--inject_slowdown=", 18) == 0) {
-      const char* spec = argv[i] + 18;
-      const char* colon = std::strchr(spec, ':');
-      char* end = nullptr;
-      const double f = colon ? std::strtod(colon + 1, &end) : -1.0;
-      if (!colon || colon == spec || *end != '\0' || !(f >= 0.0 && f <= 1.0)) {
-        std::fprintf(stderr,
-                     "strapbench_bench: --inject_slowdown=%s: must be KERNEL:FRACTION, 0 <= FRACTION <= 1\n",
-                     spec);
-        return 2;
-      }
-      g_inject = {std::string(spec, colon), f};
-      continue;
-    }
-    if (std::strcmp(argv[i], "--full") == 0) {
-      full = true;
-      continue;
-    }
-    if (std::strcmp(argv[i], "--targets") == 0) {
-      targets = true;
-      continue;
-    }
-    if (std::strncmp(argv[i], "--benchmark_repetitions", 23) == 0)
-      repeated = true;
-    if (std::strncmp(argv[i], "--benchmark_filter", 18) == 0)
-      filtered = true;
-    args.push_back(argv[i]);
+  for (std::string& a : flags.rest) {
+    repeated = repeated || a.rfind("--benchmark_repetitions", 0) == 0;
+    filtered = filtered || a.rfind("--benchmark_filter", 0) == 0;
+    args.push_back(a.data());
   }
   if (!skip_limits)
     g_limits = measure_limits();

@@ -1,10 +1,12 @@
 # The `strapbench` executable: one subcommand per cmd_*.cpp, dispatched from main.cpp.
-add_library(strapbench_cli_args STATIC args.cpp)
-target_link_libraries(strapbench_cli_args PUBLIC strapbench::io strapbench::kernels PRIVATE strapbench_options)
+# The command lines: CLI11, with the option groups the subcommands share (options.hpp).
+add_library(strapbench_cli_options STATIC options.cpp)
+target_link_libraries(strapbench_cli_options PUBLIC CLI11::CLI11 strapbench::io strapbench::kernels
+                      PRIVATE strapbench_options)
 
 add_executable(strapbench main.cpp memory.cpp cmd_report.cpp cmd_kernels.cpp cmd_mechanize.cpp cmd_reference.cpp
                           cmd_gate.cpp)
-target_link_libraries(strapbench PRIVATE strapbench_cli_args strapbench::io strapbench::kernels strapbench::reference
+target_link_libraries(strapbench PRIVATE strapbench_cli_options strapbench::io strapbench::kernels strapbench::reference
                                          strapbench::validate strapbench::sensors strapbench_gates strapbench::parallel
                                          strapbench_options)
 # propagate: the batch engine, threaded with OpenMP.

@@ -3,9 +3,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
-#include "args.hpp"
 #include "commands.hpp"
+#include "options.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/nav_file.hpp"
 #include "strapbench/io/text_table.hpp"
@@ -18,10 +19,8 @@
 namespace strapbench::cli {
 
 namespace {
-constexpr const char* kHelp =
-    R"(usage: strapbench compare NAV TRUTH [--out DIR] [--no-plot] [--gps-start W,S]
-
-The errors of the navigation file NAV (e.g. `strapbench mechanize --out`, or another INS's output in the
+constexpr const char* kDescription =
+    R"(The errors of the navigation file NAV (e.g. `strapbench mechanize --out`, or another INS's output in the
 same columns) against the truth file TRUTH (e.g. a reference's truth.txt), estimate minus truth, per epoch:
 position north, east, down [m] on the truth's local radii, velocity N/E/D [m/s], the angle of the rotation
 between the attitudes [rad] and the roll/pitch/heading differences [deg]; their max |e|, RMS and final
@@ -33,33 +32,47 @@ TRUTH's time span are counted and left out.
 
 Either file may be strapbench's text (10 columns, time first), .npy, or KF-GINS' 11 columns (GPS week,
 seconds of week first: a KF-GINS .nav result or ground truth), told apart by the extension and the column
-count; both files' GPS times map to one time scale (--gps-start).
+count; both files' GPS times map to one time scale (--gps-start).)";
 
-  --out DIR   also DIR/compare.json (the summary and every epoch's errors) and DIR/plot_compare.png
-              (validate/plot_compare.py with /usr/bin/python3 and matplotlib)
-  --no-plot   with --out: the JSON only
-  --nav-format F, --truth-format F
-              read NAV, TRUTH as F: auto (default), text, npy or kf-gins
-)" STRAPBENCH_GPS_START_HELP R"(
-Exit codes: 0 done; 2 bad input (a file, line and field named).
-)";
+/// compare's command line.
+struct CompareOptions {
+  std::optional<std::string> nav, truth;
+  std::optional<std::string> out;
+  bool no_plot = false;
+  std::string nav_format = "auto", truth_format = "auto";
+  GpsStartOption gps_start;
+
+  void add(CLI::App& app) {
+    add_text(app, "NAV", nav, "the navigation file")->group("files");
+    add_text(app, "TRUTH", truth, "the truth file")->group("files");
+    add_text(app, "--out", out,
+             "also DIR/compare.json (the summary and every epoch's errors) and DIR/plot_compare.png "
+             "(validate/plot_compare.py with /usr/bin/python3 and matplotlib)")
+        ->type_name("DIR");
+    app.add_flag("--no-plot", no_plot, "with --out: the JSON only");
+    add_read_format(app, "--nav-format", nav_format, "read NAV as F: auto, text, npy or kf-gins");
+    add_read_format(app, "--truth-format", truth_format, "read TRUTH as F: auto, text, npy or kf-gins");
+    gps_start.add(app);
+  }
+};
 }  // namespace
 
 int cmd_compare(int argc, char** argv, int first) {
-  Args args(argc, argv, first, {"help", "no-plot"});
-  if (args.flag("help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const auto out = args.get("out");
-  const bool no_plot = args.flag("no-plot");
-  const auto nav_format = io::parse_read_format(args.get_or("nav-format", "auto"), "--nav-format");
-  const auto truth_format = io::parse_read_format(args.get_or("truth-format", "auto"), "--truth-format");
-  io::GpsClock clock = gps_clock_option(args);
-  args.finish();
-  const auto& pos = args.positional();
-  if (pos.size() != 2)
+  auto app = make_app("strapbench compare NAV TRUTH [--out DIR] [--no-plot] [--gps-start W,S]",
+                      "Exit codes: 0 done; 2 bad input (a file, line and field named).\n");
+  app->description(kDescription);
+  CompareOptions opts;
+  opts.add(*app);
+  if (!parse(*app, argc, argv, first))
+    return print_help(*app);
+  const auto& out = opts.out;
+  const bool no_plot = opts.no_plot;
+  const auto nav_format = io::parse_read_format(opts.nav_format, "--nav-format");
+  const auto truth_format = io::parse_read_format(opts.truth_format, "--truth-format");
+  io::GpsClock clock = opts.gps_start.clock();
+  if (!opts.nav || !opts.truth)
     throw io::InputError("give two files: NAV TRUTH (see strapbench compare --help)");
+  const std::vector<std::string> pos = {*opts.nav, *opts.truth};
   // One clock for both: unset, the first kf-gins file's first week is both files' start.
   const auto nav = io::read_nav_file(pos[0], clock, nav_format);
   const auto truth = io::read_nav_file(pos[1], clock, truth_format);

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
 #include "commands.hpp"
+#include "options.hpp"
 #include "strapbench/gates/accuracy.hpp"
 #include "strapbench/gates/compare.hpp"
 #include "strapbench/gates/work.hpp"
@@ -44,11 +44,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kHelp =
-    "usage: strapbench gate accuracy [--baseline FILE] [--update] [--json FILE] [--kernels A,B]\n"
-    "       strapbench gate work [--probe FILE] [--baseline FILE] [--update] [--json FILE] [--kernels A,B]\n"
-    "                            [--census-only] [--valgrind FILE] [--jobs N]\n"
-    "       strapbench gate speed --baseline-bench FILE --candidate-bench FILE [options: --help]\n"
+constexpr const char* kAccuracyUsage =
+    "strapbench gate accuracy [--baseline FILE] [--update] [--json FILE] [--kernels A,B]";
+constexpr const char* kWorkUsage =
+    "strapbench gate work [--probe FILE] [--baseline FILE] [--update] [--json FILE] [--kernels A,B]\n"
+    "                            [--census-only] [--valgrind FILE] [--jobs N]";
+constexpr const char* kSpeedUsage =
+    "strapbench gate speed --baseline-bench FILE --candidate-bench FILE [options: --help]";
+constexpr const char* kAbout =
     "  accuracy: every catalogue kernel on 9 motion cases at 100 to 800 Hz against the committed errors\n"
     "            (default ci/baselines/accuracy.json); fails when an error grew beyond 1e-9 relative plus\n"
     "            its rounding floor.\n"
@@ -60,6 +63,30 @@ constexpr const char* kHelp =
     "            effect; report-only unless --blocking.\n"
     "  --update writes the baseline (with --kernels: only those kernels' rows are replaced).\n"
     "  exit 0 pass, 1 regression (or a kernel or metric gone), 2 could not run.\n";
+
+/// `strapbench gate` without a gate, or with --help: the three gates' usage.
+std::string overview() {
+  return std::string("usage: ") + kAccuracyUsage + "\n       " + kWorkUsage + "\n       " + kSpeedUsage +
+         "\n" + kAbout;
+}
+
+/// The options of the accuracy and work gates.
+struct GateOptions {
+  std::string baseline;
+  std::string json;
+  bool update = false;
+  std::string kernels;
+
+  void add(CLI::App& app) {
+    app.add_option("--baseline", baseline, "the committed baseline")
+        ->type_name("FILE")
+        ->capture_default_str();
+    app.add_flag("--update", update,
+                 "write the baseline (with --kernels: only those kernels' rows are replaced)");
+    app.add_option("--json", json, "also the outcome as JSON")->type_name("FILE");
+    app.add_option("--kernels", kernels, "only these kernels")->type_name("A,B");
+  }
+};
 
 void progress(const std::string& line) {
   std::fprintf(stderr, "%s\n", line.c_str());
@@ -122,12 +149,17 @@ std::vector<std::string> checked_subset(const std::string& list, const std::vect
   return subset;
 }
 
-int gate_accuracy(Args& args) {
-  const std::string path = args.get_or("baseline", "ci/baselines/accuracy.json");
-  const std::string json = args.get_or("json", "");
-  const bool do_update = args.flag("update");
-  const std::string list = args.get_or("kernels", "");
-  args.finish();
+int gate_accuracy(int argc, char** argv, int first) {
+  auto app = make_app(kAccuracyUsage, kAbout);
+  GateOptions g;
+  g.baseline = "ci/baselines/accuracy.json";
+  g.add(*app);
+  if (!parse(*app, argc, argv, first))
+    return print_help(*app);
+  const std::string& path = g.baseline;
+  const std::string& json = g.json;
+  const bool do_update = g.update;
+  const std::string& list = g.kernels;
   const auto& table = validate::kernel_table();
   std::vector<std::string> catalogue;
   for (const auto& k : table)
@@ -165,25 +197,30 @@ std::string default_probe() {
   return (self.parent_path() / "strapbench_work_probe").string();
 }
 
-int gate_work(Args& args) {
+int gate_work(int argc, char** argv, int first) {
+  auto app = make_app(kWorkUsage, kAbout);
   gates::WorkOptions opt;
-  opt.probe = args.get_or("probe", default_probe());
-  opt.valgrind = args.get_or("valgrind", "valgrind");
-  opt.census_only = args.flag("census-only");
-  const std::string jobs = args.get_or("jobs", "2");
-  const std::string path = args.get_or("baseline", "ci/baselines/work.json");
-  const std::string json = args.get_or("json", "");
-  const bool do_update = args.flag("update");
-  const std::string list = args.get_or("kernels", "");
-  args.finish();
-  try {
-    std::size_t used = 0;
-    opt.jobs = std::stoi(jobs, &used);
-    if (used != jobs.size() || opt.jobs < 1 || opt.jobs > 64)
-      throw std::invalid_argument(jobs);
-  } catch (const std::exception&) {
-    throw io::InputError("--jobs " + jobs + ": must be an integer from 1 to 64");
-  }
+  opt.probe = default_probe();
+  app->add_option("--probe", opt.probe,
+                  "strapbench_work_probe (default: beside this executable, or in ../ci/ of a build tree)")
+      ->type_name("FILE");
+  app->add_option("--valgrind", opt.valgrind, "the Valgrind to run")
+      ->type_name("FILE")
+      ->capture_default_str();
+  app->add_flag("--census-only", opt.census_only, "no Valgrind: the census rows alone");
+  app->add_option("--jobs", opt.jobs, "Valgrind runs at once")
+      ->type_name("N")
+      ->transform(whole_number(1, 64))
+      ->capture_default_str();
+  GateOptions g;
+  g.baseline = "ci/baselines/work.json";
+  g.add(*app);
+  if (!parse(*app, argc, argv, first))
+    return print_help(*app);
+  const std::string& path = g.baseline;
+  const std::string& json = g.json;
+  const bool do_update = g.update;
+  const std::string& list = g.kernels;
   const gates::ProbeInfo info = gates::probe_info(opt.probe);
   opt.kernels = checked_subset(list, info.kernels);
   gates::Baseline base;
@@ -244,23 +281,16 @@ int gate_speed(int argc, char** argv, int first) {
 
 int cmd_gate(int argc, char** argv, int first) {
   if (first >= argc || std::string(argv[first]) == "--help" || std::string(argv[first]) == "-h") {
-    std::fputs(kHelp, first >= argc ? stderr : stdout);
+    std::fputs(overview().c_str(), first >= argc ? stderr : stdout);
     return first >= argc ? 2 : 0;
   }
   const std::string which = argv[first];
-  if (which == "speed")
+  if (which == "speed")  // its options are ci/gates/speed_gate.py's
     return gate_speed(argc, argv, first + 1);
-  Args args(argc, argv, first + 1, {"help", "update", "census-only"});
-  if (args.flag("help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (!args.positional().empty())
-    throw io::InputError("unexpected argument '" + args.positional()[0] + "'");
   if (which == "accuracy")
-    return gate_accuracy(args);
+    return gate_accuracy(argc, argv, first + 1);
   if (which == "work")
-    return gate_work(args);
+    return gate_work(argc, argv, first + 1);
   throw io::InputError("gate '" + which + "': must be accuracy, work or speed");
 }
 

@@ -2,31 +2,24 @@
 #include <cstdio>
 #include <string>
 
-#include "args.hpp"
 #include "commands.hpp"
+#include "options.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 
 namespace strapbench::cli {
 
-namespace {
-constexpr const char* kHelp =
-    R"(usage: strapbench kernels [--names]
-
-  --names   the kernel names only, one per line (for scripts: `for k in $(strapbench kernels --names)`)
-
-Output: per kernel its name, samples per update N, coning and sculling orders (the power of the update
-interval in the per-update error on the coning / sculling references), its description, and its source.
-)";
-}  // namespace
-
 int cmd_kernels(int argc, char** argv, int first) {
-  Args args(argc, argv, first, {"names", "help"});
-  if (args.flag("help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const bool names_only = args.flag("names");
-  args.finish();
+  auto app =
+      make_app("strapbench kernels [--names]",
+               "Output: per kernel its name, samples per update N, coning and sculling orders (the power of "
+               "the update\ninterval in the per-update error on the coning / sculling references), its "
+               "description, and its source.\n");
+  bool names_only = false;
+  app->add_flag(
+      "--names", names_only,
+      "the kernel names only, one per line (for scripts: `for k in $(strapbench kernels --names)`)");
+  if (!parse(*app, argc, argv, first))
+    return print_help(*app);
   if (!names_only)
     std::printf(
         "max|phi|: rotation per update [rad] up to which the algorithms hold to their declared orders "

@@ -11,9 +11,9 @@
 #include <thread>
 #include <vector>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "memory.hpp"
+#include "options.hpp"
 #include "pole.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/file_format.hpp"
@@ -28,36 +28,9 @@
 namespace strapbench::cli {
 
 namespace {
-constexpr const char* kHelp =
-    R"(usage: strapbench mechanize --imu FILE (--init STATE | --init-file FILE) [options]
-
-  --imu FILE        IMU increments: time [s], dtheta_xyz [rad], dvel_xyz [m/s] per line (body FRD); a
-                    FILE.npy is NumPy's binary format, rows x 7 float64 (io/README.md)
-  --init STATE      initial state "t,lat,lon,h,vN,vE,vD,roll,pitch,yaw" [s, deg, deg, m, m/s, deg]
-  --init-file FILE  initial state from the first line of a navigation file (e.g. a reference truth file):
-                    text, .npy or kf-gins, told apart by the extension and the column count (10 or 11)
-  --init-format F   read --init-file as F: auto (default), text, npy or kf-gins (a file that is not F is
-                    an error naming its line)
-  --kernel NAME     catalogue kernel (default: seed; `strapbench kernels` lists them)
-  --out FILE        output navigation file (default: standard output), written only when complete; a
-                    FILE.npy is written as NumPy's rows x 10 float64
-  --format F        the output's format: text (10 columns, the default), npy (FILE.npy only; the default
-                    for it) or kf-gins (11 columns: GPS week, seconds of week, then the same nine, as
-                    KF-GINS writes its navigation results; the times through --gps-start)
-  --max-gap X       reject intervals longer than X times the median interval (default 5)
-  --max-rate-dps W  reject samples whose |dtheta|/dt exceeds W deg/s (default 10000: above the catalogue's
-                    fastest reference, 3000 deg/s; a spinning projectile's gyro may need more). |dtheta| >= pi
-                    in one sample is always rejected (aliasing)
-  --max-accel A     reject samples whose |dvel|/dt exceeds A m/s^2 (default 2000, about 200 g)
-  --max-height H    initial heights up to H m (default 100000; the floor is -12000 m)
-  --first-sample C  what the first record is: `interval` (default: the increments over (t0, t_1], the
-                    record's time after the initial state's, as strapbench's references and PSINS write
-                    them) or `history` (the record lies at t0 and is the previous sample of the first
-                    update: its dtheta, dvel seed the one-plus-previous coning and sculling terms, as
-                    KF-GINS-style files are written)
-  --max-memory GB   refuse an input whose estimated memory exceeds this (default: MemAvailable)
-)" STRAPBENCH_GPS_START_HELP STRAPBENCH_GRAVITY_HELP R"(
-A warning (once, with the count and the first time) when updates rotate by more than the kernel's max|phi|
+constexpr const char* kUsage = "strapbench mechanize --imu FILE (--init STATE | --init-file FILE) [options]";
+constexpr const char* kFooter =
+    R"(A warning (once, with the count and the first time) when updates rotate by more than the kernel's max|phi|
 (`strapbench kernels`): its algorithms no longer hold to their declared orders there.
 
 A kernel that keeps NED (every kernel but seed-wander) is refused a start within its pole distance
@@ -71,6 +44,39 @@ Output: one line per navigation epoch, the initial one first: time [s] (kf-gins:
 week [s]), lat, lon [deg], h [m], v_N, v_E, v_D [m/s], roll, pitch, yaw [deg], each the shortest text that
 reads back bit for bit.
 )";
+
+/// mechanize's command line.
+struct MechanizeOptions {
+  ImuOptions imu;
+  InitOptions init;
+  std::string kernel = "seed";
+  std::optional<std::string> out;
+  NavFormatOption format;
+  std::optional<double> max_memory;
+  GpsStartOption gps_start;
+  GravityOption gravity;
+
+  void add(CLI::App& app) {
+    imu.add(app, "");
+    app.get_option("--imu")->required();
+    init.add(app, "", "initial state from the first line of a navigation file (e.g. a reference truth file)");
+    init.add_max_height(app);
+    add_kernel(app, kernel);
+    add_text(app, "--out", out,
+             "output navigation file (default: standard output), written only when complete; a FILE.npy is "
+             "written as NumPy's rows x 10 float64")
+        ->type_name("FILE")
+        ->group("output");
+    format.add(
+        app,
+        "the output's format: text (10 columns, the default), npy (FILE.npy only; the default for it) or "
+        "kf-gins (11 columns: GPS week, seconds of week, then the same nine, as KF-GINS writes its "
+        "navigation results; the times through --gps-start)");
+    add_max_memory(app, max_memory, "an input");
+    gps_start.add(app);
+    gravity.add(app);
+  }
+};
 
 /// The updates whose rotation |ϕ| ≈ |ΣΔθ| over their samples exceeds the kernel's bound, one at a time;
 /// one warning for them all at the end.
@@ -259,53 +265,33 @@ class Track {
 }  // namespace
 
 int cmd_mechanize(int argc, char** argv, int first) {
-  Args args(argc, argv, first, {"help"});
-  if (args.flag("help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const std::string kernel = args.get_or("kernel", "seed");
-  const std::string imu_path = args.require("imu");
-  const auto init_text = args.get("init");
-  const auto init_file = args.get("init-file");
-  const auto out = args.get("out");
-  const double max_gap = io::parse_finite(args.get_or("max-gap", "5"), "--max-gap");
-  const double max_rate_dps = io::parse_finite(args.get_or("max-rate-dps", "10000"), "--max-rate-dps");
-  const double max_accel = io::parse_finite(args.get_or("max-accel", "2000"), "--max-accel");
-  io::StateBounds bounds;
-  bounds.max_h = io::parse_finite(args.get_or("max-height", "100000"), "--max-height");
-  const std::string first_sample = args.get_or("first-sample", "interval");
-  const auto init_format = io::parse_read_format(args.get_or("init-format", "auto"), "--init-format");
-  const io::FileFormat out_format = nav_output_format(args, out, "--out");
-  io::GpsClock clock = gps_clock_option(args);
-  apply_gravity_option(args);
-  const MemoryLimit limit = MemoryLimit::from(args.get("max-memory"));
-  args.finish();
-  if (!(max_rate_dps > 0) || !(max_accel > 0) || !(bounds.max_h > bounds.min_h))
-    throw io::InputError("--max-rate-dps, --max-accel: must be positive; --max-height: above -12000");
-  if (init_text.has_value() == init_file.has_value())
-    throw io::InputError("give exactly one of --init, --init-file");
-  if (first_sample != "interval" && first_sample != "history")
-    throw io::InputError("--first-sample: must be interval or history, not '" + first_sample + "'");
-  const bool history = first_sample == "history";
-  io::check_max_gap(max_gap, "--max-gap");
+  auto app = make_app(kUsage, kFooter);
+  MechanizeOptions opts;
+  opts.add(*app);
+  if (!parse(*app, argc, argv, first))
+    return print_help(*app);
+  const std::string& kernel = opts.kernel;
+  const std::string& imu_path = *opts.imu.imu;
+  const auto& init_text = opts.init.init;
+  const auto& init_file = opts.init.init_file;
+  const auto& out = opts.out;
+  const bool history = opts.imu.history();
+  const auto init_format = opts.init.read_format();
+  const io::FileFormat out_format = opts.format.resolve(out, "--out");
+  io::GpsClock clock = opts.gps_start.clock();
+  opts.gravity.apply();
+  const MemoryLimit limit = MemoryLimit::from(opts.max_memory);
+  opts.init.check();
   const KernelInfo& info = io::require_kernel(kernel, "--kernel");
 
-  if (init_text && init_format)
-    throw io::InputError("--init-format: only with --init-file");
   const io::NavRecord init = init_text ? io::parse_nav_record(*init_text, "--init")
                                        : io::read_first_nav_record(*init_file, clock, init_format);
-  io::check_plausible(init, init_text ? "--init" : *init_file + ":1", bounds);
+  io::check_plausible(init, init_text ? "--init" : *init_file + ":1", opts.init.bounds);
   check_start_off_pole(init, info, init_text ? "--init" : *init_file + ":1");
   if (out_format == io::FileFormat::kf_gins)  // later epochs only go forward from it
     clock.to_gps(init.t, "--format kf-gins: the initial state");
-  io::ImuReadOptions read;
+  io::ImuReadOptions read = opts.imu.read_options();
   read.t0 = init.t;
-  read.max_gap = max_gap;
-  read.plausible = true;
-  read.max_rate_rad_s = max_rate_dps * M_PI / 180.0;
-  read.max_accel_mps2 = max_accel;
-  read.first_is_history = history;
   // Memory before reading: the file is read a chunk at a time (io::ImuStream), so per sample only its time
   // and line (the gap check) and, where the epochs are kept until the end (standard output, a .npy file
   // from text), its share of an output record and text (~250 B).

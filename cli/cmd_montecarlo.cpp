@@ -11,9 +11,9 @@
 #include <string>
 
 #include "agree.hpp"
-#include "args.hpp"
 #include "commands.hpp"
 #include "memory.hpp"
+#include "options.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/montecarlo/run.hpp"
@@ -29,10 +29,9 @@
 namespace strapbench::cli {
 
 namespace {
-constexpr const char* kHelp =
-    R"(usage: strapbench montecarlo MOTION --imu-errors GRADE|FILE --out DIR [options]
-
-N vehicles start on the truth of MOTION (see `strapbench reference list`), each with its own draw of the
+constexpr const char* kUsage = "strapbench montecarlo MOTION --imu-errors GRADE|FILE --out DIR [options]";
+constexpr const char* kDescription =
+    R"(N vehicles start on the truth of MOTION (see `strapbench reference list`), each with its own draw of the
 grade's sensor errors (NOTES.md §3; vehicle i's draw is a function of --seed and i only), mechanized by one
 catalogue kernel on the batch engine. Writes, in DIR:
   montecarlo.json      per output time: sample mean, sigma and covariance of the navigation errors
@@ -40,25 +39,9 @@ catalogue kernel on the batch engine. Writes, in DIR:
   statistics.txt       per output time: t, non-finite count, mean, covariance, 17 significant digits
   summary.txt          the same in a table, and the test's outcome (also on standard output)
   plot_montecarlo.png  sigma_MC against sqrt(P) per state group (montecarlo/plot_montecarlo.py)
-Progress on standard error.
-
-  --imu-errors G   consumer-mems, industrial-mems, tactical, navigation, or a parameter file
-  --seed S         0 to 2^64-1 (default 1)
-  --n N            vehicles (default 10000; 10^6 possible: memory ~ N x 700 bytes)
-  --kernel NAME    catalogue kernel (default seed)
-  --rate HZ        IMU rate (default 100)
-  --duration S     seconds (default 600)
-  --param LIST     the motion's parameters (as `strapbench reference`)
-  --every S        output interval (default 1)
-  --threads T      OpenMP threads (default 1; per rank under mpirun)
-  --vehicle-block V  vehicles per block (multiple of 8, default 1024): the statistics are summed per block,
-                   in block order, and MPI ranks own whole blocks; the result depends on V, not on the
-                   number of ranks or threads
-  --no-plot        skip the plot
-  --max-memory GB  refuse a run whose estimated memory exceeds this (default: MemAvailable): ~700 B per
-                   vehicle, ~600 B per IMU sample (the truth), ~4 kB per output time
-)" STRAPBENCH_GRAVITY_HELP R"(
-Under an MPI launcher (`mpirun -np R strapbench montecarlo ...`, build with STRAPBENCH_MPI) the ranks share
+Progress on standard error.)";
+constexpr const char* kFooter =
+    R"(Under an MPI launcher (`mpirun -np R strapbench montecarlo ...`, build with STRAPBENCH_MPI) the ranks share
 the vehicles in whole blocks; rank 0 writes the files. The same bits as one process.
 
 Memory is bounded by the vehicles, the samples and the output times: no per-vehicle history is kept (each
@@ -67,19 +50,49 @@ outcome, in summary.txt); 1 a vehicle's navigation or a statistic went non-finit
 and field named, nothing written); 2 bad input.
 )";
 
-std::uint64_t whole(const std::string& text, const char* what, std::uint64_t lo) {
-  std::size_t used = 0;
-  unsigned long long v = 0;
-  try {
-    v = std::stoull(text, &used, 10);
-  } catch (const std::exception&) {
-    used = 0;
+/// montecarlo's command line, into the run's options (their defaults are montecarlo::Options').
+struct MonteCarloOptions {
+  montecarlo::Options run;
+  std::optional<std::string> motion, grade, out;
+  bool no_plot = false;
+  std::optional<double> max_memory;
+  GravityOption gravity;
+
+  void add(CLI::App& app) {
+    add_text(app, "MOTION", motion, "a motion of `strapbench reference list`")->group("motion");
+    add_text(app, "--imu-errors", grade,
+             "consumer-mems, industrial-mems, tactical, navigation, or a parameter file")
+        ->type_name("G")
+        ->required();
+    add_text(app, "--out", out, "the run's directory")->type_name("DIR")->required();
+    app.add_option("--seed", run.seed, "0 to 2^64-1")
+        ->type_name("S")
+        ->transform(whole_number(0))
+        ->capture_default_str();
+    app.add_option("--n", run.n, "vehicles (10^6 possible: memory ~ N x 700 bytes)")
+        ->type_name("N")
+        ->transform(whole_number(2))
+        ->capture_default_str();
+    add_kernel(app, run.kernel);
+    add_number(app, "--rate", run.rate, "IMU rate [Hz]")->type_name("HZ");
+    add_number(app, "--duration", run.duration, "seconds")->type_name("S");
+    app.add_option("--param", run.params, "the motion's parameters (as `strapbench reference`)")
+        ->type_name("LIST");
+    add_number(app, "--every", run.every, "output interval [s]")->type_name("S");
+    add_threads(app, run.threads, 1, "OpenMP threads (per rank under mpirun)");
+    app.add_option(
+           "--vehicle-block", run.vehicle_block,
+           "vehicles per block (multiple of 8): the statistics are summed per block, in block order, and "
+           "MPI ranks own whole blocks; the result depends on V, not on the number of ranks or threads")
+        ->type_name("V")
+        ->transform(whole_number(8))
+        ->capture_default_str();
+    app.add_flag("--no-plot", no_plot, "skip the plot");
+    add_max_memory(app, max_memory,
+                   "a run (~700 B per vehicle, ~600 B per IMU sample (the truth), ~4 kB per output time)");
+    gravity.add(app);
   }
-  if (used == 0 || used != text.size() || text[0] == '-' || v < lo)
-    throw io::InputError(std::string(what) + ": '" + text +
-                         "' is not a whole number >= " + std::to_string(lo));
-  return v;
-}
+};
 
 std::string cpu_name() {
   std::ifstream in("/proc/cpuinfo");
@@ -94,39 +107,28 @@ std::string cpu_name() {
 }  // namespace
 
 int cmd_montecarlo(int argc, char** argv, int first) {
-  std::optional<Args> parsed;
-  agree([&] { parsed.emplace(argc, argv, first, std::vector<std::string>{"help", "no-plot"}); });
-  Args& args = *parsed;
-  if (args.flag("help")) {
-    if (parallel::root())
-      std::fputs(kHelp, stdout);
-    return 0;
-  }
-  montecarlo::Options opt;
+  auto app = make_app(kUsage, kFooter);
+  app->description(kDescription);
+  MonteCarloOptions opts;
+  opts.add(*app);
+  bool run = false;
+  agree([&] { run = parse(*app, argc, argv, first); });
+  if (!run)
+    return parallel::root() ? print_help(*app) : 0;
+  montecarlo::Options& opt = opts.run;
   std::string out;
   bool no_plot = false;
   namespace fs = std::filesystem;
   // Every option on every rank before any work or output; rank 0 makes the directory it alone writes.
   agree([&] {
-    const auto& pos = args.positional();
-    if (pos.size() != 1)
+    if (!opts.motion)
       throw io::InputError("give one motion name (see strapbench montecarlo --help)");
-    opt.motion = pos[0];
-    const std::string grade = args.require("imu-errors");
-    out = args.require("out");
-    opt.seed = whole(args.get_or("seed", "1"), "--seed", 0);
-    opt.n = whole(args.get_or("n", "10000"), "--n", 2);
-    opt.kernel = args.get_or("kernel", "seed");
-    opt.rate = io::parse_finite(args.get_or("rate", "100"), "--rate");
-    opt.duration = io::parse_finite(args.get_or("duration", "600"), "--duration");
-    opt.params = args.get_or("param", "");
-    opt.every = io::parse_finite(args.get_or("every", "1"), "--every");
-    opt.threads = int(whole(args.get_or("threads", "1"), "--threads", 1));
-    opt.vehicle_block = whole(args.get_or("vehicle-block", "1024"), "--vehicle-block", 8);
-    no_plot = args.flag("no-plot");
-    apply_gravity_option(args);
-    const MemoryLimit limit = MemoryLimit::from(args.get("max-memory"));
-    args.finish();
+    opt.motion = *opts.motion;
+    const std::string& grade = *opts.grade;
+    out = *opts.out;
+    no_plot = opts.no_plot;
+    opts.gravity.apply();
+    const MemoryLimit limit = MemoryLimit::from(opts.max_memory);
     opt.grade = sensors::load_imu_grade(grade, "--imu-errors");
     montecarlo::check(opt);
     const double samples = std::floor(opt.duration * opt.rate),

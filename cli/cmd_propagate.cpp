@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "agree.hpp"
-#include "args.hpp"
 #include "commands.hpp"
 #include "memory.hpp"
+#include "options.hpp"
 #include "pole.hpp"
 #include "strapbench/batch/vehicle_batch.hpp"
 #include "strapbench/io/error.hpp"
@@ -29,42 +29,11 @@
 namespace strapbench::cli {
 
 namespace {
-constexpr const char* kHelp =
-    R"(usage: strapbench propagate (--init STATE --n N | --init-file FILE) (--imu FILE | --imu-each PATTERN) [options]
-
-  --init STATE       initial state "t,lat,lon,h,vN,vE,vD,roll,pitch,yaw" [s, deg, deg, m, m/s, deg], N copies
-  --n N              number of vehicles with --init (default 1)
-  --init-file FILE   one vehicle per line of a navigation file: text (the same 10 columns), .npy or
-                     kf-gins (11 columns), told apart by the extension and the column count
-  --init-format F    read --init-file as F: auto (default), text, npy or kf-gins
-  --imu FILE         one IMU increment file shared by every vehicle
-  --imu-each PATTERN one IMU file per vehicle: PATTERN with {} replaced by the vehicle index 0..N-1
-  --first-sample C   what each IMU file's first record is: `interval` (default: the increments over
-                     (t0, t_1]) or `history` (it lies at the vehicle's initial time and is the previous
-                     sample of the first update, as KF-GINS-style files are written; as in mechanize)
-  --kernel NAME      catalogue kernel (default: seed; `strapbench kernels` lists them)
-  --threads T        OpenMP threads; 0 (the default): OMP_NUM_THREADS, or every core
-  --order ORDER      vehicle (default): each pack of 8 runs a block of epochs with its state in registers;
-                     epoch: every vehicle advances one epoch at a time (what an on-line filter does)
-  --block E          epochs per block in vehicle order (default 256; memory N*E*56 bytes per sample);
-                     blocks also end at every output epoch
-  --out DIR          write DIR/vehicle_<i>.nav for every vehicle (every --every-th epoch, the initial first),
-                     buffered (at most 2^20 records) and appended as the run goes, renamed when it ends
-  --out-file FILE    one file instead: per output epoch one line per vehicle (vehicle order), written as
-                     each output epoch is reached, renamed into place when the run ends (one process only)
-  --every K          with --out or --out-file: output every K-th epoch (default 1)
-  --format F         the navigation output's format (standard output, --out, --out-file): text (10
-                     columns, the default) or kf-gins (11: GPS week, seconds of week, then the same nine)
-  --max-gap X        reject IMU intervals longer than X times the median interval (default 5)
-  --max-rate-dps W   reject IMU samples whose |dtheta|/dt exceeds W deg/s (default 10000); |dtheta| >= pi
-                     in one sample is always rejected (aliasing)
-  --max-accel A      reject IMU samples whose |dvel|/dt exceeds A m/s^2 (default 2000, about 200 g)
-  --timing           print the propagation rate (vehicle-steps per second) on standard error
-  --vehicle-block V  vehicles per block of the decomposition over MPI ranks (default 1024; no effect on
-                     the result)
-  --max-memory GB    refuse a run whose estimated memory exceeds this (default: the machine's MemAvailable)
-)" STRAPBENCH_GPS_START_HELP STRAPBENCH_GRAVITY_HELP R"(
-Output without --out or --out-file: the final state of every vehicle, one line each in vehicle order
+constexpr const char* kUsage =
+    "strapbench propagate (--init STATE --n N | --init-file FILE) (--imu FILE | --imu-each PATTERN) "
+    "[options]";
+constexpr const char* kFooter =
+    R"(Output without --out or --out-file: the final state of every vehicle, one line each in vehicle order
 (navigation file columns). Vehicles whose state became NaN or infinite are listed on standard error with
 the first one's epoch (the end of the block where it was found) and field (exit code 1); the others are
 unaffected by them. Their --out files are not written; nor is an --out-file that would hold them.
@@ -77,6 +46,91 @@ the vehicles in whole blocks of --vehicle-block; each rank reads the shared IMU 
 --imu-each files and writes its own vehicles' --out files; rank 0 prints the final states and the report.
 The same bytes as one process.
 )";
+
+/// propagate's command line.
+struct PropagateOptions {
+  InitOptions init;
+  std::size_t n = 1;
+  ImuOptions imu;
+  std::optional<std::string> imu_each;
+  std::string kernel = "seed";
+  int threads = 0;
+  std::string order = "vehicle";
+  std::size_t block = 256;
+  std::optional<std::string> out, out_file;
+  std::size_t every = 1;
+  NavFormatOption format;
+  bool timing = false;
+  std::size_t vehicle_block = 1024;
+  std::optional<double> max_memory;
+  GpsStartOption gps_start;
+  GravityOption gravity;
+
+  void add(CLI::App& app);
+};
+
+void PropagateOptions::add(CLI::App& app) {
+  constexpr std::uint64_t kMost = 999999999999;  // below 10^12
+  init.add(app, ", N copies (--n)", "one vehicle per line of a navigation file");
+  app.add_option("--n", n, "number of vehicles with --init")
+      ->type_name("N")
+      ->transform(whole_number(1, kMost))
+      ->capture_default_str()
+      ->group("initial state");
+  imu.add(app, "; one file shared by every vehicle");
+  add_text(
+      app, "--imu-each", imu_each,
+      "one IMU file per vehicle: PATTERN with {} replaced by the vehicle index 0..N-1 (the --imu format)")
+      ->type_name("PATTERN")
+      ->group("IMU input");
+  add_kernel(app, kernel);
+  add_threads(app, threads, 0, "OpenMP threads; 0: OMP_NUM_THREADS, or every core");
+  app.add_option("--order", order,
+                 "vehicle: each pack of 8 runs a block of epochs with its state in registers; epoch: every "
+                 "vehicle advances one epoch at a time (what an on-line filter does)")
+      ->type_name("ORDER")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            return text == "vehicle" || text == "epoch" ? std::string() : "'vehicle' or 'epoch'";
+          },
+          ""))
+      ->capture_default_str();
+  app.add_option(
+         "--block", block,
+         "epochs per block in vehicle order (memory N*E*56 bytes per sample); blocks also end at every "
+         "output epoch")
+      ->type_name("E")
+      ->transform(whole_number(1, kMost))
+      ->capture_default_str();
+  add_text(
+      app, "--out", out,
+      "write DIR/vehicle_<i>.nav for every vehicle (every --every-th epoch, the initial first), buffered "
+      "(at most 2^20 records) and appended as the run goes, renamed when it ends")
+      ->type_name("DIR")
+      ->group("output");
+  add_text(app, "--out-file", out_file,
+           "one file instead: per output epoch one line per vehicle (vehicle order), written as each output "
+           "epoch is reached, renamed into place when the run ends (one process only)")
+      ->type_name("FILE")
+      ->group("output");
+  app.add_option("--every", every, "with --out or --out-file: output every K-th epoch")
+      ->type_name("K")
+      ->transform(whole_number(1, kMost))
+      ->capture_default_str()
+      ->group("output");
+  format.add(app,
+             "the navigation output's format (standard output, --out, --out-file): text (10 columns, the "
+             "default) or kf-gins (11: GPS week, seconds of week, then the same nine)");
+  app.add_flag("--timing", timing, "print the propagation rate (vehicle-steps per second) on standard error");
+  app.add_option("--vehicle-block", vehicle_block,
+                 "vehicles per block of the decomposition over MPI ranks (no effect on the result)")
+      ->type_name("V")
+      ->transform(whole_number(1, kMost))
+      ->capture_default_str();
+  add_max_memory(app, max_memory, "a run");
+  gps_start.add(app);
+  gravity.add(app);
+}
 
 struct Vehicle {
   io::NavRecord init;
@@ -367,20 +421,22 @@ int propagate(std::size_t n_total, std::size_t first, const std::vector<io::NavR
 }  // namespace
 
 int cmd_propagate(int argc, char** argv, int first) {
-  std::optional<Args> parsed;
-  agree([&] { parsed.emplace(argc, argv, first, std::vector<std::string>{"help", "timing"}); });
-  Args& args = *parsed;
-  if (args.flag("help")) {
-    if (parallel::root())
-      std::fputs(kHelp, stdout);
-    return 0;
-  }
-  std::string kernel;
-  std::optional<std::string> out, out_file;
+  auto app = make_app(kUsage, kFooter);
+  PropagateOptions opts;
+  opts.add(*app);
+  bool run = false;
+  agree([&] { run = parse(*app, argc, argv, first); });
+  if (!run)
+    return parallel::root() ? print_help(*app) : 0;
+  const std::string& kernel = opts.kernel;
+  const std::optional<std::string>& out = opts.out;
+  const std::optional<std::string>& out_file = opts.out_file;
   batch::Order order = batch::Order::vehicle_major;
-  int threads = 0;
-  std::size_t block = 0, every = 0, n_total = 0;
-  bool timing = false, shared = false;
+  const int threads = opts.threads;
+  const std::size_t block = opts.block, every = opts.every;
+  std::size_t n_total = 0;
+  const bool timing = opts.timing;
+  bool shared = false;
   parallel::Range mine;
   std::vector<io::NavRecord> inits;  // this rank's
   std::vector<std::vector<io::ImuRecord>> imu;
@@ -388,71 +444,32 @@ int cmd_propagate(int argc, char** argv, int first) {
   std::vector<Increment<double>> previous;  // --first-sample history: per stream
   io::FileFormat format = io::FileFormat::text;
   io::GpsClock clock;
-  // Every option and input on every rank (each reads the shared IMU file, or its own vehicles' files)
-  // before any work; then the ranks agree.
+  // Every input on every rank (each reads the shared IMU file, or its own vehicles' files) before any work;
+  // then the ranks agree.
   agree([&] {
-    kernel = args.get_or("kernel", "seed");
-    const auto init_text = args.get("init");
-    const auto init_file = args.get("init-file");
-    const auto n_text = args.get("n");
-    const auto imu_shared = args.get("imu");
-    const auto imu_each = args.get("imu-each");
-    out = args.get("out");
-    out_file = args.get("out-file");
-    const std::string order_text = args.get_or("order", "vehicle");
-    const double threads_d = io::parse_finite(args.get_or("threads", "0"), "--threads");
-    const double block_d = io::parse_finite(args.get_or("block", "256"), "--block");
-    const double every_d = io::parse_finite(args.get_or("every", "1"), "--every");
-    const double vblock_d = io::parse_finite(args.get_or("vehicle-block", "1024"), "--vehicle-block");
-    const double max_gap = io::parse_finite(args.get_or("max-gap", "5"), "--max-gap");
-    const double max_rate_dps = io::parse_finite(args.get_or("max-rate-dps", "10000"), "--max-rate-dps");
-    const double max_accel = io::parse_finite(args.get_or("max-accel", "2000"), "--max-accel");
-    timing = args.flag("timing");
-    const std::string first_sample = args.get_or("first-sample", "interval");
-    const auto init_format = io::parse_read_format(args.get_or("init-format", "auto"), "--init-format");
-    format = nav_output_format(args, std::nullopt, "propagate's output", false);
-    clock = gps_clock_option(args);
-    apply_gravity_option(args);
-    const MemoryLimit limit = MemoryLimit::from(args.get("max-memory"));
-    args.finish();
-    if (!(max_rate_dps > 0) || !(max_accel > 0))
-      throw io::InputError("--max-rate-dps, --max-accel: must be positive");
+    const auto& init_text = opts.init.init;
+    const auto& init_file = opts.init.init_file;
+    const auto& imu_shared = opts.imu.imu;
+    const auto& imu_each = opts.imu_each;
+    const auto init_format = opts.init.read_format();
+    format = opts.format.resolve(std::nullopt, "propagate's output", false);
+    clock = opts.gps_start.clock();
+    opts.gravity.apply();
+    const MemoryLimit limit = MemoryLimit::from(opts.max_memory);
     if (out && out_file)
       throw io::InputError("give at most one of --out, --out-file");
     if (out_file)
       io::check_format_path(format, *out_file, "--out-file");
-    if (first_sample != "interval" && first_sample != "history")
-      throw io::InputError("--first-sample: must be interval or history, not '" + first_sample + "'");
-    const bool history = first_sample == "history";
-    if (init_text && init_format)
-      throw io::InputError("--init-format: only with --init-file");
+    const bool history = opts.imu.history();
     if (out_file && parallel::size() > 1)
       throw io::InputError("--out-file: one process only (under mpirun use --out DIR)");
-    io::ImuReadOptions read;
-    read.max_gap = max_gap;
-    read.plausible = true;
-    read.max_rate_rad_s = max_rate_dps * M_PI / 180.0;
-    read.max_accel_mps2 = max_accel;
-    read.first_is_history = history;
-
-    if (init_text.has_value() == init_file.has_value())
-      throw io::InputError("give exactly one of --init, --init-file");
+    io::ImuReadOptions read = opts.imu.read_options();
+    opts.init.check();
     if (imu_shared.has_value() == imu_each.has_value())
       throw io::InputError("give exactly one of --imu, --imu-each");
-    if (n_text && !init_text)
+    if (app->count("--n") && !init_text)
       throw io::InputError("--n: only with --init (--init-file gives one vehicle per line)");
-    io::require_kernel(kernel, "--kernel");
-    if (order_text != "vehicle" && order_text != "epoch")
-      throw io::InputError("--order: 'vehicle' or 'epoch'");
-    auto whole = [](double x, double lo, const char* what) {
-      if (!(x >= lo && x == double(long(x)) && x < 1e12))
-        throw io::InputError(std::string(what) + ": must be a whole number >= " + std::to_string(long(lo)));
-      return std::size_t(x);
-    };
-    threads = int(whole(threads_d, 0, "--threads"));
-    block = whole(block_d, 1, "--block"), every = whole(every_d, 1, "--every");
-    const std::size_t vehicle_block = whole(vblock_d, 1, "--vehicle-block");
-    io::check_max_gap(max_gap, "--max-gap");
+    const std::size_t vehicle_block = opts.vehicle_block;
     if (out && !std::filesystem::is_directory(*out))
       throw io::InputError("--out: '" + *out + "' is not a directory");
 
@@ -469,7 +486,7 @@ int cmd_propagate(int argc, char** argv, int first) {
     };
     double t0 = 0.0;  // the run's first vehicle's time
     if (init_text) {
-      n_total = whole(io::parse_finite(n_text.value_or("1"), "--n"), 1, "--n");
+      n_total = opts.n;
       mine = parallel::owned(n_total, vehicle_block, parallel::rank(), parallel::size());
       memory_check(shared ? double(count_lines(*imu_shared))
                           : double(count_lines(expand(*imu_each, mine.first))) * double(mine.size()));
@@ -529,7 +546,7 @@ int cmd_propagate(int argc, char** argv, int first) {
     if (format == io::FileFormat::kf_gins)  // every output time is at or after its vehicle's initial one
       for (const io::NavRecord& r : inits)
         clock.to_gps(r.t, "--format kf-gins: an initial state");
-    order = order_text == "epoch" ? batch::Order::epoch_major : batch::Order::vehicle_major;
+    order = opts.order == "epoch" ? batch::Order::epoch_major : batch::Order::vehicle_major;
   });
   int rc = 0;
   with_kernel(kernel, [&]<class K>() {

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "memory.hpp"
+#include "options.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/file_format.hpp"
 #include "strapbench/io/text_table.hpp"
@@ -21,54 +21,90 @@
 namespace strapbench::cli {
 
 namespace {
-constexpr const char* kHelp = R"(usage: strapbench reference list
+constexpr const char* kUsage = R"(strapbench reference list
        strapbench reference MOTION --out DIR [--rate HZ] [--duration S] [--param NAME=VALUE,...]
                                  [--imu-errors GRADE|FILE --seed S [--vehicle I]]
-                                 [--format text|npy|kf-gins [--gps-start W,S]]
-
-Writes the exact, error-free output of an ideal IMU on an analytic motion:
+                                 [--format text|npy|kf-gins [--gps-start W,S]])";
+constexpr const char* kDescription =
+    R"(Writes the exact, error-free output of an ideal IMU on an analytic motion:
   DIR/imu.txt    increments per sample (the file `strapbench mechanize --imu` reads), full precision
   DIR/truth.txt  the true navigation state: the initial epoch, then one line per sample (mechanize's format;
                  `strapbench mechanize --imu DIR/imu.txt --init-file DIR/truth.txt` starts from its first line)
   DIR/truth_ecef.txt  the same epochs, pole-safe: t, ECEF x y z [m], v_x v_y v_z [m/s], q_be w x y z
                  (body to ECEF); always text (reference/README.md: the pole convention of truth.txt)
-  DIR/meta.json  motion, parameters, rate, duration, quadrature, Earth model, tool version
+  DIR/meta.json  motion, parameters, rate, duration, quadrature, Earth model (with the --gravity model:
+                 earth_model.gravity), tool version
   DIR/imu_corrupted.txt  with --imu-errors: the same increments through the IMU error model (NOTES.md §3),
                  vehicle I's draw for seed S (what `strapbench montecarlo --seed S` gives vehicle I);
-                 the grade's parameters, the seed and the vehicle go into meta.json ("imu_errors")
-
-  --rate HZ            sample rate, 1 to 1e6 Hz (default 1000)
-  --duration S         seconds (default: the motion's own, see `reference list`)
-  --param LIST         motion parameters with units, e.g. alpha=1deg,omega=2Hz (deg, rad, Hz, rad/s, deg/s,
-                       rpm, m, km, m/s, km/h, kn, g, m/s2, s, min, ...; a bare number is SI)
-  --imu-errors G       a grade (consumer-mems, industrial-mems, tactical, navigation, ideal) or a parameter
-                       file of `name = value` lines (sensors/README.md)
-  --seed S             the random generator's seed, 0 to 2^64-1 (required with --imu-errors)
-  --vehicle I          which vehicle's draw (default 0)
-  --max-memory GB      refuse a run whose estimated memory exceeds this (default: MemAvailable)
-  --format F           text (default: imu.txt, truth.txt, imu_corrupted.txt) or npy (imu.npy, truth.npy,
-                       imu_corrupted.npy: NumPy's binary format, rows x 7 and rows x 10 float64, which
-                       numpy.load reads and mechanize, propagate take as they are; io/README.md) or
-                       kf-gins (imu.txt, imu_corrupted.txt as text, and truth.nav in KF-GINS' 11 columns:
-                       GPS week, seconds of week, then the nine; the week and seconds of t = 0 from
-                       --gps-start W,S, default 0,0, and in meta.json as "gps_start")
-)" STRAPBENCH_GRAVITY_HELP R"(  (the model goes into meta.json: earth_model.gravity)
-
-Exit codes: 0 written; 1 the motion's values went non-finite (its parameters overflow the arithmetic: the
+                 the grade's parameters, the seed and the vehicle go into meta.json ("imu_errors"))";
+constexpr const char* kFooter =
+    R"(Exit codes: 0 written; 1 the motion's values went non-finite (its parameters overflow the arithmetic: the
 first sample and field named, nothing written); 2 bad input.
 )";
 
-std::uint64_t parse_whole(const std::string& text, const char* what) {
-  std::size_t used = 0;
-  unsigned long long v = 0;
-  try {
-    v = std::stoull(text, &used, 0);
-  } catch (const std::exception&) {
-    used = 0;
+/// reference's command line.
+struct ReferenceOptions {
+  std::optional<std::string> motion;  ///< a motion's name, or `list`
+  std::optional<std::string> out;
+  double rate = 1000;
+  std::optional<double> duration;
+  std::string params;
+  std::optional<std::string> imu_errors;
+  std::optional<std::uint64_t> seed;
+  std::uint64_t vehicle = 0;
+  std::optional<double> max_memory;
+  std::string format = "text";
+  GpsStartOption gps_start;
+  GravityOption gravity;
+
+  void add(CLI::App& app) {
+    add_text(app, "MOTION", motion, "a motion of `strapbench reference list`, or `list`: the motions")
+        ->group("motion");
+    add_text(app, "--out", out, "the reference's directory")->type_name("DIR");
+    add_number(app, "--rate", rate, "sample rate, 1 to 1e6 Hz")->type_name("HZ");
+    add_number(app, "--duration", duration, "seconds (default: the motion's own, see `reference list`)")
+        ->type_name("S");
+    app.add_option(
+           "--param", params,
+           "motion parameters with units, e.g. alpha=1deg,omega=2Hz (deg, rad, Hz, rad/s, deg/s, rpm, m, "
+           "km, m/s, km/h, kn, g, m/s2, s, min, ...; a bare number is SI)")
+        ->type_name("LIST");
+    add_text(app, "--imu-errors", imu_errors,
+             "a grade (consumer-mems, industrial-mems, tactical, navigation, ideal) or a parameter file of "
+             "`name = value` lines (sensors/README.md)")
+        ->type_name("G");
+    app.add_option_function<std::uint64_t>(
+           "--seed", [this](const std::uint64_t& s) { seed = s; },
+           "the random generator's seed, 0 to 2^64-1 (required with --imu-errors)")
+        ->type_name("S")
+        ->transform(whole_number(0));
+    app.add_option("--vehicle", vehicle, "which vehicle's draw")
+        ->type_name("I")
+        ->transform(whole_number(0))
+        ->capture_default_str();
+    add_max_memory(app, max_memory, "a run");
+    app.add_option(
+           "--format", format,
+           "text (imu.txt, truth.txt, imu_corrupted.txt) or npy (imu.npy, truth.npy, imu_corrupted.npy: "
+           "NumPy's binary format, rows x 7 and rows x 10 float64, which numpy.load reads and mechanize, "
+           "propagate take as they are; io/README.md) or kf-gins (imu.txt, imu_corrupted.txt as text, and "
+           "truth.nav in KF-GINS' 11 columns: GPS week, seconds of week, then the nine; the week and "
+           "seconds of t = 0 from --gps-start W,S, and in meta.json as \"gps_start\")")
+        ->type_name("F")
+        ->check(io_check("--format", [](const std::string& f,
+                                        const std::string& what) { io::parse_file_format(f, what); }))
+        ->capture_default_str()
+        ->group("output");
+    gps_start.add(app, "0,0; only with --format kf-gins");
+    gravity.add(app);
   }
-  if (used == 0 || used != text.size() || text[0] == '-')
-    throw io::InputError(std::string(what) + ": '" + text + "' is not a whole number >= 0");
-  return v;
+};
+
+/// `reference list` takes no option: InputError naming the first one given.
+void refuse_options_of_list(const CLI::App& app) {
+  for (const CLI::Option* o : app.get_options())
+    if (o->count() > 0 && !o->get_positional() && o != app.get_help_ptr())
+      throw io::InputError(o->get_name() + ": not with `reference list`");
 }
 
 int list() {
@@ -133,51 +169,49 @@ std::string first_nonfinite(const std::vector<reference::EcefRecord>& truth) {
 }  // namespace
 
 int cmd_reference(int argc, char** argv, int first) {
-  Args args(argc, argv, first, {"help"});
-  if (args.flag("help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const auto& pos = args.positional();
-  if (pos.size() != 1)
+  auto app = make_app(kUsage, kFooter);
+  app->description(kDescription);
+  ReferenceOptions opts;
+  opts.add(*app);
+  if (!parse(*app, argc, argv, first))
+    return print_help(*app);
+  if (!opts.motion)
     throw io::InputError("give one motion name or `list` (see strapbench reference --help)");
-  if (pos[0] == "list") {
-    args.finish();
+  if (*opts.motion == "list") {
+    refuse_options_of_list(*app);
     return list();
   }
-  const std::string out = args.require("out");
-  const auto rate = args.get("rate");
-  const auto duration = args.get("duration");
-  const std::string params = args.get_or("param", "");
-  const auto imu_errors = args.get("imu-errors");
-  const auto seed_text = args.get("seed");
-  const auto vehicle_text = args.get("vehicle");
-  apply_gravity_option(args);
-  const MemoryLimit limit = MemoryLimit::from(args.get("max-memory"));
-  const io::FileFormat format = io::parse_file_format(args.get_or("format", "text"), "--format");
-  const auto gps_text = args.get("gps-start");
-  args.finish();
-  if (gps_text && format != io::FileFormat::kf_gins)
+  if (!opts.out)
+    throw io::InputError("missing option --out");
+  const std::string& out = *opts.out;
+  const std::string& params = opts.params;
+  const auto& imu_errors = opts.imu_errors;
+  opts.gravity.apply();
+  const MemoryLimit limit = MemoryLimit::from(opts.max_memory);
+  const io::FileFormat format = io::parse_file_format(opts.format, "--format");
+  if (opts.gps_start.text && format != io::FileFormat::kf_gins)
     throw io::InputError("--gps-start: only with --format kf-gins");
-  const io::GpsTime gps_start = gps_text ? io::parse_gps_time(*gps_text, "--gps-start") : io::GpsTime{};
-  if (!imu_errors && (seed_text || vehicle_text))
-    throw io::InputError(std::string(seed_text ? "--seed" : "--vehicle") + ": only with --imu-errors");
-  if (imu_errors && !seed_text)
+  const io::GpsTime gps_start = opts.gps_start.time();
+  const bool vehicle_given = app->count("--vehicle") > 0;
+  if (!imu_errors && (opts.seed || vehicle_given))
+    throw io::InputError(std::string(opts.seed ? "--seed" : "--vehicle") + ": only with --imu-errors");
+  if (imu_errors && !opts.seed)
     throw io::InputError("--seed: required with --imu-errors (the draw is a function of the seed)");
   std::optional<sensors::ImuGrade> grade;
   std::uint64_t seed = 0, vehicle = 0;
   if (imu_errors) {
     grade = sensors::load_imu_grade(*imu_errors, "--imu-errors");
-    seed = parse_whole(*seed_text, "--seed");
-    vehicle = vehicle_text ? parse_whole(*vehicle_text, "--vehicle") : 0;
+    seed = *opts.seed;
+    vehicle = opts.vehicle;
   }
+  const std::vector<std::string> pos = {*opts.motion};
 
   reference::ParamValues resolved;
   const auto trajectory = reference::make_motion(pos[0], params, &resolved);
   const reference::MotionInfo& motion = *reference::find_motion(pos[0]);
   reference::GenerateOptions opt;
-  opt.rate = rate ? io::parse_finite(*rate, "--rate") : 1000.0;
-  opt.duration = duration ? io::parse_finite(*duration, "--duration") : motion.default_duration;
+  opt.rate = opts.rate;
+  opt.duration = opts.duration.value_or(motion.default_duration);
   const long count = reference::sample_count(opt.rate, opt.duration);  // range checks before any work
   // Per sample: the IMU and truth records and their text (~170 and ~250 B), the ECEF truth's record and
   // text (~140 B: 134 B a line for transpolar), and the corrupted copy.

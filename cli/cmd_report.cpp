@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
 #include "commands.hpp"
+#include "options.hpp"
 #include "strapbench/batch/soa.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/text_table.hpp"
@@ -47,17 +47,39 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kHelp =
-    "usage: strapbench report --out DIR [--quick | --full] [--kernels NAME,...] [--no-plots]\n"
-    "                         [--bench-json FILE]\n"
-    "  every catalogue kernel x motion cases x rates against exact references; writes DIR/report.md,\n"
-    "  DIR/results.json (deterministic), DIR/runs.csv, orders.csv, closed_forms.csv, sculling_forms.csv,\n"
-    "  DIR/cost.json (timings)\n"
-    "  and DIR/plot_*.png (validate/plot_report.py with /usr/bin/python3 and matplotlib).\n"
-    "  --quick: a small matrix (seconds); default: about 1.5 min on 2 cores; --full: about 8 min.\n"
-    "  --bench-json FILE: also each kernel's scalar and batched ns per vehicle-step from the JSON of\n"
-    "    strapbench_bench --benchmark_format=json (or --benchmark_out=FILE), beside the in-process "
-    "ones.\n" STRAPBENCH_GRAVITY_HELP;
+constexpr const char* kUsage =
+    "strapbench report --out DIR [--quick | --full] [--kernels NAME,...] [--no-plots]\n"
+    "                         [--bench-json FILE]";
+constexpr const char* kDescription =
+    "Every catalogue kernel x motion cases x rates against exact references; writes DIR/report.md,\n"
+    "DIR/results.json (deterministic), DIR/runs.csv, orders.csv, closed_forms.csv, sculling_forms.csv,\n"
+    "DIR/cost.json (timings) and DIR/plot_*.png (validate/plot_report.py with /usr/bin/python3 and "
+    "matplotlib).";
+
+/// report's command line.
+struct ReportOptions {
+  std::string out;
+  bool quick = false, full = false, no_plots = false;
+  std::string kernels;
+  std::string bench_json;
+  GravityOption gravity;
+
+  void add(CLI::App& app) {
+    app.add_option("--out", out, "the report's directory")->type_name("DIR")->required();
+    app.add_flag("--quick", quick, "a small matrix (seconds); default: about 1.5 min on 2 cores");
+    app.add_flag("--full", full, "the whole matrix: about 8 min");
+    app.add_option("--kernels", kernels,
+                   "only these kernels (and the seed, which the report compares against)")
+        ->type_name("NAME,...");
+    app.add_flag("--no-plots", no_plots, "no DIR/plot_*.png");
+    app.add_option(
+           "--bench-json", bench_json,
+           "also each kernel's scalar and batched ns per vehicle-step from the JSON of strapbench_bench "
+           "--benchmark_format=json (or --benchmark_out=FILE), beside the in-process ones")
+        ->type_name("FILE");
+    gravity.add(app);
+  }
+};
 
 std::string shell_quote(const std::string& s) {
   std::string o = "'";
@@ -74,17 +96,18 @@ void progress(const std::string& line) {
 }  // namespace
 
 int cmd_report(int argc, char** argv, int first) {
-  Args args(argc, argv, first, {"help", "quick", "full", "no-plots"});
-  if (args.flag("help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const std::string dir = args.require("out");
-  const bool quick = args.flag("quick"), full = args.flag("full"), no_plots = args.flag("no-plots");
-  const std::string kernels = args.get_or("kernels", "");
-  const std::string bench_json = args.get_or("bench-json", "");
-  const std::string gravity = apply_gravity_option(args);
-  args.finish();
+  auto app = make_app(kUsage);
+  app->description(kDescription);
+  ReportOptions opts;
+  opts.add(*app);
+  if (!parse(*app, argc, argv, first))
+    return print_help(*app);
+  const std::string& dir = opts.out;
+  const bool quick = opts.quick, full = opts.full, no_plots = opts.no_plots;
+  const std::string& kernels = opts.kernels;
+  const std::string& bench_json = opts.bench_json;
+  opts.gravity.apply();
+  const std::string& gravity = opts.gravity.name;
   if (quick && full)
     throw io::InputError("--quick and --full: give one of them, not both");
   if (dir.empty())

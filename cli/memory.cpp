@@ -26,13 +26,10 @@ double available_memory_bytes() {
   return kb > 0 ? kb * 1024.0 : std::numeric_limits<double>::infinity();
 }
 
-MemoryLimit MemoryLimit::from(const std::optional<std::string>& max_memory_gb) {
+MemoryLimit MemoryLimit::from(std::optional<double> max_memory_gb) {
   if (!max_memory_gb)
     return {available_memory_bytes(), false};
-  const double gb = io::parse_finite(*max_memory_gb, "--max-memory");
-  if (!(gb > 0))
-    throw io::InputError("--max-memory: must be positive (GB)");
-  return {gb * 1e9, true};
+  return {*max_memory_gb * 1e9, true};
 }
 
 void require_memory(const std::string& what, double need_bytes, const std::string& detail,

@@ -15,7 +15,8 @@ double available_memory_bytes();
 struct MemoryLimit {
   double bytes;
   bool asked;  ///< from --max-memory
-  static MemoryLimit from(const std::optional<std::string>& max_memory_gb);
+  /// `max_memory_gb`: --max-memory, positive (its check, options.hpp), or nullopt.
+  static MemoryLimit from(std::optional<double> max_memory_gb);
 };
 
 /// Throws io::InputError "`what`: the run needs about X GB (`detail`), more than the Y GB available

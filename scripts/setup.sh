@@ -8,10 +8,11 @@ set -euo pipefail
 # libopenmpi-dev, openmpi-bin: propagate and montecarlo over MPI ranks (parallel/), and their mpirun tests.
 # python3-pybind11, python3-dev (Python.h), python3-pytest: the Python module (python/) and its tests.
 # libclang-rt-14-dev (libFuzzer, Clang's sanitizer runtimes), llvm-14 (llvm-symbolizer): fuzz/.
+# libcli11-dev: CLI11, the option parser of strapbench's subcommands and of strapbench_bench.
 packages=(cmake ninja-build g++ libeigen3-dev libxsimd-dev libgtest-dev libgmock-dev libbenchmark-dev
           libbenchmark-tools python3-scipy clang libomp-14-dev python3-numpy python3-matplotlib
           nlohmann-json3-dev valgrind libopenmpi-dev openmpi-bin python3-pybind11 python3-dev python3-pytest
-          libclang-rt-14-dev llvm-14)
+          libclang-rt-14-dev llvm-14 libcli11-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -6,6 +6,10 @@ strapbench_add_test(NAME help_test SOURCES help_test.cpp LIBS strapbench::kernel
 target_compile_definitions(help_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
 add_dependencies(help_test strapbench)
 
+strapbench_add_test(NAME options_cli_test SOURCES options_test.cpp LABELS unit)
+target_compile_definitions(options_cli_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
+add_dependencies(options_cli_test strapbench)
+
 strapbench_add_test(NAME conventions_test SOURCES conventions_test.cpp LIBS strapbench::kernels LABELS unit)
 target_compile_definitions(conventions_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
 add_dependencies(conventions_test strapbench)
