@@ -15,7 +15,13 @@ strapbench_add_test(NAME validate_lanes_test SOURCES lanes_test.cpp LIBS strapbe
 # standard library; the plot test is skipped, exit 77, when matplotlib is missing).
 find_program(STRAPBENCH_REPORT_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(STRAPBENCH_REPORT_PYTHON3)
-  foreach(mode report plot)
+  # The plot test's subject is plot_report.py, whose input is the same in every build: it runs where the
+  # Python module and matplotlib run, not under the sanitizers (validate_report_py runs the report there).
+  set(modes report plot)
+  if(STRAPBENCH_SANITIZE)
+    set(modes report)
+  endif()
+  foreach(mode ${modes})
     add_test(NAME validate_${mode}_py
              COMMAND ${STRAPBENCH_REPORT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py
                      $<TARGET_FILE:strapbench> ${PROJECT_SOURCE_DIR}/validate/plot_report.py ${mode})
