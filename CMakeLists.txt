@@ -43,4 +43,8 @@ if(STRAPBENCH_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+if(STRAPBENCH_BUILD_TESTS)
+  strapbench_apply_test_pch()
+endif()
+
 include(strapbenchInstall)

@@ -45,6 +45,7 @@ function(strapbench_add_test)
   if("lanes" IN_LIST T_LABELS)
     add_dependencies(strapbench_lanes_checks ${T_NAME})
   endif()
+  set_property(GLOBAL APPEND PROPERTY STRAPBENCH_TEST_TARGETS ${T_NAME})
   gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60)
   # The labels, set by a CTest script read after the discovered tests' (gtest_discover_tests' PROPERTIES
   # would split a list of labels into properties of their own); nothing when the executable is not built.
@@ -53,4 +54,64 @@ function(strapbench_add_test)
                             "  set_tests_properties(\${${T_NAME}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\n"
                             "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
+endfunction()
+
+# <gtest/gtest.h> precompiled once (target strapbench_test_pch) and reused by every test executable whose
+# compile options match it: parsing and instantiating GoogleTest is a fixed cost of about 1.5 CPU-seconds
+# per test translation unit, and there are some seventy (ci/README.md, "The test suite"). A precompiled
+# header must be built with the options of its users; the one that differs among the tests is -fopenmp
+# (GCC then ignores the header and Clang 14 crashes on it), so the tests that reach OpenMP compile without
+# it. strapbench_apply_test_pch() runs once every test target exists (the top CMakeLists.txt).
+option(STRAPBENCH_TEST_PCH "Precompile GoogleTest once for the test executables" ON)
+
+# out: TRUE when compiling `target` takes OpenMP's flags, through its own options or a usage requirement
+# of what it links (a PRIVATE dependency of a library, $<LINK_ONLY:...>, carries none).
+function(_strapbench_reaches_openmp target out)
+  get_target_property(options ${target} COMPILE_OPTIONS)
+  if(options AND "${options}" MATCHES "openmp")
+    set(${out} TRUE PARENT_SCOPE)
+    return()
+  endif()
+  get_target_property(pending ${target} LINK_LIBRARIES)
+  set(seen "")
+  while(pending)
+    list(POP_FRONT pending lib)
+    if(NOT lib OR lib MATCHES "^\\$<LINK_ONLY:" OR lib IN_LIST seen OR NOT TARGET ${lib})
+      continue()
+    endif()
+    list(APPEND seen ${lib})
+    get_target_property(aliased ${lib} ALIASED_TARGET)
+    if(aliased)
+      set(lib ${aliased})
+    endif()
+    if(lib STREQUAL "OpenMP::OpenMP_CXX")
+      set(${out} TRUE PARENT_SCOPE)
+      return()
+    endif()
+    get_target_property(interface ${lib} INTERFACE_LINK_LIBRARIES)
+    if(interface)
+      list(APPEND pending ${interface})
+    endif()
+  endwhile()
+  set(${out} FALSE PARENT_SCOPE)
+endfunction()
+
+function(strapbench_apply_test_pch)
+  get_property(tests GLOBAL PROPERTY STRAPBENCH_TEST_TARGETS)
+  if(NOT STRAPBENCH_TEST_PCH OR NOT tests)
+    return()
+  endif()
+  add_library(strapbench_test_pch STATIC ${PROJECT_SOURCE_DIR}/cmake/test_pch.cpp)
+  target_link_libraries(strapbench_test_pch PRIVATE strapbench_options GTest::gtest)
+  target_precompile_headers(strapbench_test_pch PRIVATE <gtest/gtest.h>)
+  set(reused 0)
+  foreach(t IN LISTS tests)
+    _strapbench_reaches_openmp(${t} openmp)
+    if(NOT openmp)
+      target_precompile_headers(${t} REUSE_FROM strapbench_test_pch)
+      math(EXPR reused "${reused} + 1")
+    endif()
+  endforeach()
+  list(LENGTH tests all)
+  message(STATUS "strapbench: GoogleTest precompiled for ${reused} of ${all} test executables")
 endfunction()
