@@ -47,6 +47,10 @@ def strip(text):
             j = n if end < 0 else end + len(m.group(1)) + 2
             out.append('""' + "\n" * text.count("\n", i, j))
             i = j
+        elif c == "'" and re.search(r"(?<![\w.])\.?\d[\w.']*$", text[max(0, i - 64):i]):
+            # A digit separator (100'000), not a character literal.
+            out.append(c)
+            i += 1
         elif c in "\"'":
             j = i + 1
             while j < n and text[j] != c:
