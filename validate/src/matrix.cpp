@@ -80,97 +80,133 @@ MatrixSpec matrix_spec(const std::string& preset) {
   return s;
 }
 
-MatrixResults run_matrix(const MatrixSpec& spec, const Progress& progress) {
-  using Clock = std::chrono::steady_clock;
-  const auto t_start = Clock::now();
+namespace {
+
+std::vector<int> selected_kernels(const MatrixSpec& spec) {
   const auto& table = kernel_table();
-  MatrixResults out;
-  out.spec = spec;
+  std::vector<int> out;
   for (std::size_t k = 0; k < table.size(); ++k) {
     const bool wanted =
         spec.kernels.empty() || std::find(spec.kernels.begin(), spec.kernels.end(),
                                           std::string(table[k].info->name)) != spec.kernels.end();
     if (wanted)
-      out.kernels.push_back(int(k));
+      out.push_back(int(k));
   }
-  if (out.kernels.empty())
+  if (out.empty())
     throw io::InputError("--kernels: no catalogue kernel selected");
+  return out;
+}
 
-  auto in_list = [](const std::vector<double>& v, double x) {
-    return std::find(v.begin(), v.end(), x) != v.end();
-  };
+/// One run of a case: a kernel at an IMU rate.
+struct Task {
+  int kernel;
+  double imu_rate;
+};
+
+/// A case's runs: every kernel at the equal IMU rates and at N × the equal update rates, by kernel and rate.
+std::vector<Task> case_tasks(const MatrixSpec& spec, const std::vector<int>& kernels) {
+  std::vector<Task> tasks;
+  for (int k : kernels) {
+    const int n = kernel_table()[k].info->samples;
+    std::set<double> r(spec.rates.begin(), spec.rates.end());
+    for (double nr : spec.nav_rates)
+      r.insert(n * nr);
+    for (double x : r)
+      tasks.push_back({k, x});
+  }
+  std::sort(tasks.begin(), tasks.end(), [](const Task& a, const Task& b) {
+    return a.kernel != b.kernel ? a.kernel < b.kernel : a.imu_rate < b.imu_rate;
+  });
+  return tasks;
+}
+
+/// Generates case `mc`'s references (and the body-frame sums its kernels need) before the parallel runs;
+/// the reference of each task.
+std::vector<Reference*> case_references(const MotionCase& mc, const std::vector<Task>& tasks,
+                                        const std::set<double>& rates, ReferenceSet& refs) {
+  std::vector<Reference*> by_task(tasks.size());
+  for (double r : rates) {
+    Reference& ref = refs.get(mc.motion, mc.params, r, mc.duration, mc.t0);
+    if (mc.algorithm) {
+      std::set<int> ns;
+      for (const Task& t : tasks)
+        if (t.imu_rate == r)
+          ns.insert(kernel_table()[t.kernel].info->samples);
+      for (int n : ns)
+        ReferenceSet::body(ref, n);  // computed here, read-only in the parallel runs below
+    }
+    for (std::size_t i = 0; i < tasks.size(); ++i)
+      if (tasks[i].imu_rate == r)
+        by_task[i] = &ref;
+  }
+  return by_task;
+}
+
+bool in_list(const std::vector<double>& v, double x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+RunResult run_task(const MatrixSpec& spec, int c, const Task& t, Reference& ref) {
+  const KernelEntry& e = kernel_table()[t.kernel];
+  const MotionCase& mc = spec.cases[c];
+  RunResult r;
+  r.kernel = t.kernel;
+  r.case_index = c;
+  r.imu_rate = t.imu_rate;
+  r.nav_rate = t.imu_rate / e.info->samples;
+  r.imu_view = in_list(spec.rates, r.imu_rate);
+  r.nav_view = in_list(spec.nav_rates, r.nav_rate);
+  r.nav = e.nav(ref, t.imu_rate == spec.series_rate ? spec.series_points : 0);
+  if (mc.algorithm) {
+    r.has_algorithm = true;
+    r.algorithm = e.algorithm(ref);
+  }
+  r.flops_per_second = double(e.census.flops) * r.nav_rate;
+  return r;
+}
+
+/// Runs case `c`'s tasks in parallel and appends them to `out` in task order.
+void run_case(const MatrixSpec& spec, std::size_t c, const std::vector<Task>& tasks, const Progress& progress,
+              MatrixResults& out, ReferenceSet& refs) {
+  const MotionCase& mc = spec.cases[c];
+  std::set<double> rates;
+  for (const Task& t : tasks)
+    rates.insert(t.imu_rate);
+  if (progress)
+    progress("[" + std::to_string(c + 1) + "/" + std::to_string(spec.cases.size()) + "] " + mc.id + ": " +
+             std::to_string(rates.size()) + " references, " + std::to_string(tasks.size()) + " runs");
+  const std::vector<Reference*> by_task = case_references(mc, tasks, rates, refs);
+  std::vector<RunResult> runs(tasks.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long i = 0; i < long(tasks.size()); ++i)
+    runs[i] = run_task(spec, int(c), tasks[i], *by_task[i]);
+  for (RunResult& r : runs)
+    out.runs.push_back(std::move(r));
+  refs.clear();
+}
+
+}  // namespace
+
+MatrixResults run_matrix(const MatrixSpec& spec, const Progress& progress) {
+  using Clock = std::chrono::steady_clock;
+  const auto t_start = Clock::now();
+  MatrixResults out;
+  out.spec = spec;
+  out.kernels = selected_kernels(spec);
   // Per case: the (kernel, IMU rate) runs, and the work (samples) for the time-left estimate.
-  struct Task {
-    int kernel;
-    double imu_rate;
-  };
   std::vector<std::vector<Task>> tasks(spec.cases.size());
   std::vector<double> work(spec.cases.size(), 0.0);
   for (std::size_t c = 0; c < spec.cases.size(); ++c) {
-    for (int k : out.kernels) {
-      const int n = table[k].info->samples;
-      std::set<double> r(spec.rates.begin(), spec.rates.end());
-      for (double nr : spec.nav_rates)
-        r.insert(n * nr);
-      for (double x : r)
-        tasks[c].push_back({k, x});
-    }
-    std::sort(tasks[c].begin(), tasks[c].end(), [](const Task& a, const Task& b) {
-      return a.kernel != b.kernel ? a.kernel < b.kernel : a.imu_rate < b.imu_rate;
-    });
+    tasks[c] = case_tasks(spec, out.kernels);
     for (const Task& t : tasks[c])
       work[c] += t.imu_rate * spec.cases[c].duration;
   }
   double work_total = 0, work_done = 0;
   for (double w : work)
     work_total += w;
-
   ReferenceSet refs;
   for (std::size_t c = 0; c < spec.cases.size(); ++c) {
-    const MotionCase& mc = spec.cases[c];
-    std::set<double> rates;
-    for (const Task& t : tasks[c])
-      rates.insert(t.imu_rate);
-    if (progress)
-      progress("[" + std::to_string(c + 1) + "/" + std::to_string(spec.cases.size()) + "] " + mc.id + ": " +
-               std::to_string(rates.size()) + " references, " + std::to_string(tasks[c].size()) + " runs");
-    std::vector<Reference*> by_task(tasks[c].size());
-    for (double r : rates) {
-      Reference& ref = refs.get(mc.motion, mc.params, r, mc.duration, mc.t0);
-      if (mc.algorithm) {
-        std::set<int> ns;
-        for (const Task& t : tasks[c])
-          if (t.imu_rate == r)
-            ns.insert(table[t.kernel].info->samples);
-        for (int n : ns)
-          ReferenceSet::body(ref, n);  // computed here, read-only in the parallel runs below
-      }
-      for (std::size_t i = 0; i < tasks[c].size(); ++i)
-        if (tasks[c][i].imu_rate == r)
-          by_task[i] = &ref;
-    }
-    std::vector<RunResult> runs(tasks[c].size());
-#pragma omp parallel for schedule(dynamic, 1)
-    for (long i = 0; i < long(tasks[c].size()); ++i) {
-      const Task& t = tasks[c][i];
-      const KernelEntry& e = table[t.kernel];
-      RunResult& r = runs[i];
-      r.kernel = t.kernel;
-      r.case_index = int(c);
-      r.imu_rate = t.imu_rate;
-      r.nav_rate = t.imu_rate / e.info->samples;
-      r.imu_view = in_list(spec.rates, r.imu_rate);
-      r.nav_view = in_list(spec.nav_rates, r.nav_rate);
-      r.nav = e.nav(*by_task[i], t.imu_rate == spec.series_rate ? spec.series_points : 0);
-      if (mc.algorithm) {
-        r.has_algorithm = true;
-        r.algorithm = e.algorithm(*by_task[i]);
-      }
-      r.flops_per_second = double(e.census.flops) * r.nav_rate;
-    }
-    for (RunResult& r : runs)
-      out.runs.push_back(std::move(r));
-    refs.clear();
+    run_case(spec, c, tasks[c], progress, out, refs);
     work_done += work[c];
     if (progress) {
       const double elapsed = std::chrono::duration<double>(Clock::now() - t_start).count();

@@ -131,7 +131,7 @@ std::string results_json(const MatrixResults& m, const Analysis& a, const std::s
   for (std::size_t i = 0; i < a.orders.size(); ++i) {
     const OrderRow& r = a.orders[i];
     o += "  {\"kernel\": " + std::to_string(r.kernel) + ", \"case\": " + std::to_string(r.case_index) +
-         ", \"metric\": " + str(r.metric) + ", \"declared\": " + std::to_string(r.declared) +
+         ", \"metric\": " + str(to_string(r.metric)) + ", \"declared\": " + std::to_string(r.declared) +
          ", \"fit\": " + fit_json(r.fit) + ", \"flagged\": " + boolean(r.flagged) +
          ", \"note\": " + str(r.note) + "}" + (i + 1 < a.orders.size() ? ",\n" : "\n");
   }
@@ -143,7 +143,7 @@ std::string results_json(const MatrixResults& m, const Analysis& a, const std::s
          ", \"omega_radps\": " + num(r.omega_radps) + ", \"omega_T\": " + num(r.omega_T) +
          ", \"form\": " + str(r.form) + ", \"theory_radps\": " + num(r.theory_radps) +
          ", \"measured_radps\": " + num(r.measured_radps) + ", \"ratio\": " + num(r.ratio) +
-         ", \"limit\": " + str(r.limit) + ", \"flagged\": " + boolean(r.flagged) +
+         ", \"limit\": " + str(to_string(r.limit)) + ", \"flagged\": " + boolean(r.flagged) +
          ", \"note\": " + str(r.note) + "}" + (i + 1 < a.closed_forms.size() ? ",\n" : "\n");
   }
   o += "],\n\"sculling_forms\": [\n";
@@ -155,7 +155,7 @@ std::string results_json(const MatrixResults& m, const Analysis& a, const std::s
          ", \"omega_radps\": " + num(r.omega_radps) + ", \"omega_T\": " + num(r.omega_T) +
          ", \"form\": " + str(r.form) + ", \"theory_mps2\": " + num(r.theory_mps2) +
          ", \"measured_mps2\": " + num(r.measured_mps2) + ", \"ratio\": " + num(r.ratio) +
-         ", \"next_rel\": " + num(r.next_rel) + ", \"limit\": " + str(r.limit) +
+         ", \"next_rel\": " + num(r.next_rel) + ", \"limit\": " + str(to_string(r.limit)) +
          ", \"flagged\": " + boolean(r.flagged) + ", \"note\": " + str(r.note) + "}" +
          (i + 1 < a.sculling_forms.size() ? ",\n" : "\n");
   }
@@ -212,8 +212,8 @@ std::string orders_csv(const MatrixResults& m, const Analysis& a) {
   const auto& table = kernel_table();
   std::string o = "kernel,case,metric,declared,fitted,points,floor_reached,flagged,note\n";
   for (const OrderRow& r : a.orders)
-    o += std::string(table[r.kernel].info->name) + "," + m.spec.cases[r.case_index].id + "," + r.metric +
-         "," + (r.declared >= 0 ? std::to_string(r.declared) : "") + "," +
+    o += std::string(table[r.kernel].info->name) + "," + m.spec.cases[r.case_index].id + "," +
+         to_string(r.metric) + "," + (r.declared >= 0 ? std::to_string(r.declared) : "") + "," +
          (r.fit.points >= 2 ? num(r.fit.order) : "") + "," + std::to_string(r.fit.points) + "," +
          (r.fit.floor_reached ? "1" : "0") + "," + (r.flagged ? "1" : "0") + "," + str(r.note) + "\n";
   return o;
@@ -228,7 +228,7 @@ std::string closed_forms_csv(const MatrixResults& m, const Analysis& a) {
     o += std::string(table[r.kernel].info->name) + "," + m.spec.cases[r.case_index].id + "," +
          num(r.imu_rate) + "," + num(r.alpha_rad) + "," + num(r.omega_radps) + "," + num(r.omega_T) + "," +
          str(r.form) + "," + num(r.theory_radps) + "," + num(r.measured_radps) + "," + num(r.ratio) + "," +
-         str(r.limit) + "," + (r.flagged ? "1" : "0") + "," + str(r.note) + "\n";
+         str(to_string(r.limit)) + "," + (r.flagged ? "1" : "0") + "," + str(r.note) + "\n";
   return o;
 }
 
@@ -241,8 +241,8 @@ std::string sculling_forms_csv(const MatrixResults& m, const Analysis& a) {
     o += std::string(table[r.kernel].info->name) + "," + m.spec.cases[r.case_index].id + "," +
          num(r.imu_rate) + "," + num(r.theta0_rad) + "," + num(r.accel_mps2) + "," + num(r.gamma_mps2) + "," +
          num(r.omega_radps) + "," + num(r.omega_T) + "," + str(r.form) + "," + num(r.theory_mps2) + "," +
-         num(r.measured_mps2) + "," + num(r.ratio) + "," + num(r.next_rel) + "," + str(r.limit) + "," +
-         (r.flagged ? "1" : "0") + "," + str(r.note) + "\n";
+         num(r.measured_mps2) + "," + num(r.ratio) + "," + num(r.next_rel) + "," + str(to_string(r.limit)) +
+         "," + (r.flagged ? "1" : "0") + "," + str(r.note) + "\n";
   return o;
 }
 

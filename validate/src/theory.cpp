@@ -39,20 +39,36 @@ std::optional<ConingTheory> coning_theory(const KernelInfo& k, double alpha, dou
                       "rho_" + std::to_string(f) + " a^2 W (WT)^" + std::to_string(2 * f)};
 }
 
-std::string coning_theory_limit(const KernelInfo& k, double alpha, double omega, double h,
+std::string to_string(TheoryLimit limit) {
+  switch (limit) {
+    case TheoryLimit::none:
+      return "";
+    case TheoryLimit::no_closed_form:
+      return "no closed form";
+    case TheoryLimit::floor:
+      return "floor";
+    case TheoryLimit::alpha4_term:
+      return "alpha^4 term";
+    case TheoryLimit::higher_terms:
+      return "higher terms in WT";
+  }
+  return "?";
+}
+
+TheoryLimit coning_theory_limit(const KernelInfo& k, double alpha, double omega, double h,
                                 double drift_radps) {
   const int f = family(k);
   const int n = f == -1 ? 1 : f;
   if (n <= 0)
-    return "no closed form";
+    return TheoryLimit::no_closed_form;
   const double T = h * k.samples;
   if (drift_radps * T < kFloorPerUpdate)
-    return "floor";
+    return TheoryLimit::floor;
   if (alpha > kAlphaMax[n] * (f == -1 ? 1.0 : 1.0))
-    return "alpha^4 term";
+    return TheoryLimit::alpha4_term;
   if (omega * T > kXMax[n])
-    return "higher terms in WT";
-  return "";
+    return TheoryLimit::higher_terms;
+  return TheoryLimit::none;
 }
 
 // Next terms of the sculling series with the first-order rotation term, per N: the drift is
@@ -96,12 +112,12 @@ std::optional<ScullingTheory> sculling_theory(const KernelInfo& k, bool rotation
                         12.0 * (c.c_accel * accel / lean + c.c_gamma) * X2};
 }
 
-std::string sculling_theory_limit(const ScullingTheory& th, double measured_mps2, double floor_mps2) {
+TheoryLimit sculling_theory_limit(const ScullingTheory& th, double measured_mps2, double floor_mps2) {
   if (measured_mps2 < 30.0 * floor_mps2)
-    return "floor";
+    return TheoryLimit::floor;
   if (std::abs(th.next_rel) > 0.03)
-    return "higher terms in WT";
-  return "";
+    return TheoryLimit::higher_terms;
+  return TheoryLimit::none;
 }
 
 }  // namespace strapbench::validate

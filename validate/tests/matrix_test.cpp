@@ -62,7 +62,7 @@ Analysis* Matrix::analysis_ = nullptr;
 TEST_F(Matrix, ConingDriftsMatchTheirClosedForms) {
   std::map<std::string, int> checked;
   for (const ClosedFormRow& r : analysis_->closed_forms) {
-    if (!r.limit.empty())
+    if (r.limit != TheoryLimit::none)
       continue;
     const std::string k(kernel_table()[r.kernel].info->name);
     std::printf("  %-18s %-20s %5.0f Hz  WT=%.3f  %-22s ratio %.4f %s\n", k.c_str(),
@@ -87,8 +87,8 @@ TEST_F(Matrix, ScullingDriftsMatchTheirClosedForms) {
     const std::string k(kernel_table()[r.kernel].info->name);
     const std::string c = results_->spec.cases[r.case_index].id;
     std::printf("  %-20s %-14s %5.0f Hz  WT=%.3f  %-46s ratio %.4f  next %+.4f %s\n", k.c_str(), c.c_str(),
-                r.imu_rate, r.omega_T, r.form.c_str(), r.ratio, r.next_rel, r.limit.c_str());
-    if (!r.limit.empty())
+                r.imu_rate, r.omega_T, r.form.c_str(), r.ratio, r.next_rel, to_string(r.limit).c_str());
+    if (r.limit != TheoryLimit::none)
       continue;
     EXPECT_NEAR(r.ratio, 1.0, kClosedFormTolerance) << k << " on " << c << " at " << r.imu_rate << " Hz";
     // Where the series' next term is below 0.5%, the leading term alone within 1%: a coefficient off by more
@@ -110,7 +110,7 @@ TEST_F(Matrix, FittedOrdersMatchTheDeclaredOnes) {
   auto fitted = [&](const std::string& kernel, const std::string& case_id, const std::string& metric) {
     for (const OrderRow& r : analysis_->orders)
       if (r.kernel == kernel_index(kernel) && results_->spec.cases[r.case_index].id == case_id &&
-          r.metric == metric) {
+          to_string(r.metric) == metric) {
         EXPECT_TRUE(r.fit.ok) << kernel << " " << case_id;
         return r;
       }

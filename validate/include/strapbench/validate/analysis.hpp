@@ -8,6 +8,7 @@
 
 #include "strapbench/validate/matrix.hpp"
 #include "strapbench/validate/order_fit.hpp"
+#include "strapbench/validate/theory.hpp"
 
 namespace strapbench::validate {
 
@@ -16,10 +17,15 @@ inline constexpr double kOrderTolerance = 0.3;
 /// A closed form missed by more than this (relative) is flagged.
 inline constexpr double kClosedFormTolerance = 0.05;
 
+/// What an order is fitted to: per-update drifts (coning, attitude update, Δv) or end-to-end largest errors.
+enum class Metric { coning_drift, att_update_drift, dv_drift, att_max, vel_max };
+/// The name in results.json and orders.csv: "coning_drift", "att_update_drift", "dv_drift", "att_max",
+/// "vel_max".
+std::string to_string(Metric metric);
+
 struct OrderRow {
   int kernel = 0, case_index = 0;
-  std::string
-      metric;  ///< coning_drift, att_update_drift, dv_drift (per update); att_max, vel_max (end to end)
+  Metric metric = Metric::att_max;
   int declared = -1;  ///< the catalogue's order for this metric; −1 when theory states none for this motion
   OrderFit fit;
   bool flagged = false;
@@ -31,7 +37,7 @@ struct ClosedFormRow {
   double imu_rate = 0, alpha_rad = 0, omega_radps = 0, omega_T = 0;
   std::string form;
   double theory_radps = 0, measured_radps = 0, ratio = 0;
-  std::string limit;  ///< why the closed form is not expected to hold here (empty: it should)
+  TheoryLimit limit = TheoryLimit::none;  ///< why the closed form is not expected to hold here
   bool flagged = false;
   std::string note;
 };
@@ -44,8 +50,8 @@ struct ScullingFormRow {
   double theory_mps2 = 0;
   double measured_mps2 = 0;  ///< AlgorithmErrors::dv_drift_down_mps2, the rectification axis
   double ratio = 0;
-  double next_rel = 0;  ///< the series' next term relative to the closed form
-  std::string limit;    ///< why the closed form is not expected to hold here (empty: it should)
+  double next_rel = 0;                    ///< the series' next term relative to the closed form
+  TheoryLimit limit = TheoryLimit::none;  ///< why the closed form is not expected to hold here
   bool flagged = false;
   std::string note;
 };
@@ -71,7 +77,7 @@ struct Analysis {
 Analysis analyse(const MatrixResults& m);
 
 /// Rounding floors below which an error says nothing about the algorithm's order (analysis.cpp states how
-/// each is estimated). `metric` as in OrderRow.
-double error_floor(const RunResult& r, const std::string& metric);
+/// each is estimated).
+double error_floor(const RunResult& r, Metric metric);
 
 }  // namespace strapbench::validate

@@ -25,9 +25,15 @@ struct ConingTheory {
 /// polynomial/Taylor kernel's fit has no closed form here). omega [rad/s], alpha [rad], h [s].
 std::optional<ConingTheory> coning_theory(const KernelInfo& k, double alpha, double omega, double h);
 
-/// Why a closed form cannot be expected to hold at these values (empty when it should): "alpha^4 term",
-/// "higher terms in WT", "floor".
-std::string coning_theory_limit(const KernelInfo& k, double alpha, double omega, double h,
+/// Why a closed form cannot be expected to hold at given values (none: it should).
+enum class TheoryLimit { none, no_closed_form, floor, alpha4_term, higher_terms };
+/// The text of results.json and the CSV files: "" (none), "no closed form", "floor", "alpha^4 term",
+/// "higher terms in WT".
+std::string to_string(TheoryLimit limit);
+
+/// Why a closed form cannot be expected to hold at these values: alpha4_term, higher_terms (in ΩT), floor
+/// (the drift per update below the rounding floor); no_closed_form for a kernel without one.
+TheoryLimit coning_theory_limit(const KernelInfo& k, double alpha, double omega, double h,
                                 double drift_radps);
 
 // Closed forms of the per-update Δv drift on the `sculling` motion (roll θ(t) = θ0 sin Ωt about x, horizontal
@@ -62,8 +68,8 @@ struct ScullingTheory {
 std::optional<ScullingTheory> sculling_theory(const KernelInfo& k, bool rotation_exact, double theta0,
                                               double accel, double gamma, double omega, double h);
 
-/// Why the closed form cannot be expected to hold (empty when it should): "higher terms in WT" (the next
-/// term above 3% of it), "floor" (measured drift below 30 x the rounding floor `floor_mps2`).
-std::string sculling_theory_limit(const ScullingTheory& th, double measured_mps2, double floor_mps2);
+/// Why the closed form cannot be expected to hold: higher_terms (the next term above 3% of it), floor
+/// (measured drift below 30 x the rounding floor `floor_mps2`).
+TheoryLimit sculling_theory_limit(const ScullingTheory& th, double measured_mps2, double floor_mps2);
 
 }  // namespace strapbench::validate
