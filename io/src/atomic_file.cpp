@@ -40,4 +40,27 @@ void AtomicFile::commit() {
   }
 }
 
+void AtomicFile::append_temporary(const std::string& path, std::string_view text, bool fresh) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), fresh ? "wb" : "ab");
+  if (!f)
+    throw InputError(where(path, 0, std::string("cannot write: ") + std::strerror(errno)));
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (!(std::fclose(f) == 0 && written))
+    throw InputError(where(path, 0, std::string("write failed: ") + std::strerror(errno)));
+}
+
+void AtomicFile::commit_temporary(const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string err = std::strerror(errno);
+    std::remove(tmp.c_str());
+    throw InputError(where(path, 0, "cannot replace: " + err));
+  }
+}
+
+bool AtomicFile::discard_temporary(const std::string& path) {
+  return std::remove((path + ".tmp").c_str()) == 0;
+}
+
 }  // namespace strapbench::io

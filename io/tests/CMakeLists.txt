@@ -13,3 +13,4 @@ endif()
 strapbench_add_test(NAME io_numpy_test SOURCES numpy_interop_test.cpp LIBS strapbench::io LABELS unit)
 target_compile_definitions(io_numpy_test PRIVATE STRAPBENCH_PYTHON3="${STRAPBENCH_IO_PYTHON3}"
                            STRAPBENCH_NUMPY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/numpy_interop.py")
+strapbench_add_test(NAME io_writers_test SOURCES writers_test.cpp LIBS strapbench::io LABELS unit)
