@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "options.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/parallel/world.hpp"
 
@@ -35,6 +36,16 @@ void agree(F&& check) {
   const parallel::Failure first = parallel::first_failure(code);
   if (first.rank >= 0)
     throw AgreedFailure(first.code, first.rank == parallel::rank(), what);
+}
+
+/// parse() on every rank, agreed: false (after rank 0 alone printed the help) when --help was given: the
+/// command exits 0. Collective.
+inline bool parse_agreed(CLI::App& app, int argc, char** argv, int first) {
+  bool run = false;
+  agree([&] { run = parse(app, argc, argv, first); });
+  if (!run && parallel::root())
+    print_help(app);
+  return run;
 }
 
 }  // namespace strapbench::cli

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "build_paths.hpp"
 #include "commands.hpp"
 #include "options.hpp"
 #include "strapbench/gates/accuracy.hpp"
@@ -27,16 +28,6 @@
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/validate/kernel_table.hpp"
-
-#ifndef STRAPBENCH_SPEED_GATE_SCRIPT
-#define STRAPBENCH_SPEED_GATE_SCRIPT ""
-#endif
-#ifndef STRAPBENCH_SYSTEM_PYTHON3
-#define STRAPBENCH_SYSTEM_PYTHON3 "/usr/bin/python3"
-#endif
-#ifndef STRAPBENCH_BUILD_TYPE
-#define STRAPBENCH_BUILD_TYPE "unknown"
-#endif
 
 namespace strapbench::cli {
 
@@ -91,6 +82,14 @@ struct GateOptions {
 void progress(const std::string& line) {
   std::fprintf(stderr, "%s\n", line.c_str());
 }
+
+/// Seconds since construction, for the gates' timing lines.
+struct Stopwatch {
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+};
 
 std::string made_by(const std::string& gate) {
   std::string compiler =
@@ -156,32 +155,28 @@ int gate_accuracy(int argc, char** argv, int first) {
   g.add(*app);
   if (!parse(*app, argc, argv, first))
     return print_help(*app);
-  const std::string& path = g.baseline;
-  const std::string& json = g.json;
-  const bool do_update = g.update;
-  const std::string& list = g.kernels;
   const auto& table = validate::kernel_table();
   std::vector<std::string> catalogue;
   for (const auto& k : table)
     catalogue.emplace_back(k.info->name);
-  const std::vector<std::string> subset = checked_subset(list, catalogue);
+  const std::vector<std::string> subset = checked_subset(g.kernels, catalogue);
   gates::Baseline base;
-  if (!do_update)
-    base = gates::read_baseline(path, "accuracy");  // a bad baseline fails before any work
+  if (!g.update)
+    base = gates::read_baseline(g.baseline, "accuracy");  // a bad baseline fails before any work
   std::vector<validate::KernelEntry> chosen;
   for (const auto& k : table)
     if (subset.empty() || std::find(subset.begin(), subset.end(), std::string(k.info->name)) != subset.end())
       chosen.push_back(k);
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   const std::vector<gates::Row> rows = gates::measure_accuracy(chosen, progress);
   std::fprintf(stderr, "gate accuracy: %zu kernels, %zu rows in %.1f s\n", chosen.size(), rows.size(),
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  if (do_update)
-    return update("accuracy", path, rows, subset);
+               watch.seconds());
+  if (g.update)
+    return update("accuracy", g.baseline, rows, subset);
   std::vector<std::string> ran;
   for (const auto& k : chosen)
     ran.emplace_back(k.info->name);
-  return judge("accuracy", base, rows, ran, catalogue, gates::kAccuracyRelative, json);
+  return judge("accuracy", base, rows, ran, catalogue, gates::kAccuracyRelative, g.json);
 }
 
 /// strapbench_work_probe beside this executable (installed), or in ../ci/ (a build tree).
@@ -217,15 +212,11 @@ int gate_work(int argc, char** argv, int first) {
   g.add(*app);
   if (!parse(*app, argc, argv, first))
     return print_help(*app);
-  const std::string& path = g.baseline;
-  const std::string& json = g.json;
-  const bool do_update = g.update;
-  const std::string& list = g.kernels;
   const gates::ProbeInfo info = gates::probe_info(opt.probe);
-  opt.kernels = checked_subset(list, info.kernels);
+  opt.kernels = checked_subset(g.kernels, info.kernels);
   gates::Baseline base;
-  if (!do_update) {
-    base = gates::read_baseline(path, "work");
+  if (!g.update) {
+    base = gates::read_baseline(g.baseline, "work");
     // Instruction counts of another -march are other numbers: say so rather than list every row as gone.
     if (!opt.census_only) {
       const std::string tag = "@" + info.arch;
@@ -233,20 +224,20 @@ int gate_work(int argc, char** argv, int first) {
         return r.item.size() > tag.size() && r.item.compare(r.item.size() - tag.size(), tag.size(), tag) == 0;
       });
       if (!has)
-        throw io::InputError(io::where(path, 0,
+        throw io::InputError(io::where(g.baseline, 0,
                                        "rows: no instruction counts for -march=" + info.arch +
                                            " (the probe's); use a probe of the baseline's build"));
     }
   }
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   std::vector<gates::Row> rows = gates::measure_work(opt, info, progress);
-  std::fprintf(stderr, "gate work: %zu rows in %.1f s\n", rows.size(),
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  if (do_update) {
+  std::fprintf(stderr, "gate work: %zu rows in %.1f s\n", rows.size(), watch.seconds());
+  if (g.update) {
     if (!opt.census_only)
-      return update("work", path, rows, opt.kernels);
+      return update("work", g.baseline, rows, opt.kernels);
     // The instruction rows were not measured: they stay as they are.
-    return update("work", path, rows, opt.kernels, [](const gates::Row& r) { return r.item != "census"; });
+    return update("work", g.baseline, rows, opt.kernels,
+                  [](const gates::Row& r) { return r.item != "census"; });
   }
   std::vector<std::string> ran = opt.kernels.empty() ? info.kernels : opt.kernels;
   if (opt.census_only) {  // the instruction rows were not asked for: compare the census rows alone
@@ -256,7 +247,7 @@ int gate_work(int argc, char** argv, int first) {
         census.push_back(r);
     base.rows = census;
   }
-  return judge("work", base, rows, ran, info.kernels, gates::kWorkRelative, json);
+  return judge("work", base, rows, ran, info.kernels, gates::kWorkRelative, g.json);
 }
 
 int gate_speed(int argc, char** argv, int first) {

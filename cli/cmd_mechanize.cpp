@@ -1,14 +1,10 @@
 // strapbench mechanize: one catalogue kernel, scalar path, over an IMU file from an initial state.
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
-#include <deque>
-#include <mutex>
 #include <optional>
 #include <span>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "commands.hpp"
@@ -20,6 +16,7 @@
 #include "strapbench/io/imu_file.hpp"
 #include "strapbench/io/imu_stream.hpp"
 #include "strapbench/io/nav_file.hpp"
+#include "strapbench/io/nav_writer_thread.hpp"
 #include "strapbench/io/record_checks.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/kernels/catalogue.hpp"
@@ -112,67 +109,47 @@ class ValidityCount {
 };
 
 /// The epochs after the kernel: each converted to its record, checked (the pole scan, the first non-finite
-/// epoch) and written. To a file, by a thread of its own as they come (converting and formatting cost about
-/// what reading and mechanizing do), through NavWriter, whose errors are kept until the input is read and
-/// checked so that they are reported in the order of a run that writes at the end; to standard output and
-/// to a .npy file whose row count is not known in advance, in memory, written at the end.
+/// epoch) and written. To a file, by a thread of its own as they come (io::NavWriterThread), whose errors are
+/// kept until the input is read and checked so that they are reported in the order of a run that writes at
+/// the end; to standard output and to a .npy file whose row count is not known in advance, in memory,
+/// written at the end.
 class Track {
  public:
   Track(const io::NavRecord& init, const KernelInfo& info, const std::string& imu_path,
         const std::optional<std::string>& out, io::FileFormat format, const io::GpsClock& clock,
         std::optional<std::size_t> rows)
-      : info_(info),
-        source_(imu_path),
-        pole_(info, imu_path),
-        out_(out),
-        format_(format),
-        clock_(clock),
-        memory_(!out || (format == io::FileFormat::npy && !rows)) {
-    if (!memory_) {
-      try {
-        writer_.emplace(*out, format, clock, rows.value_or(0));
-      } catch (const io::InputError& e) {
-        error_ = e.what(), failed_ = true;
-      }
+      : info_(info), source_(imu_path), pole_(info, imu_path), out_(out), format_(format), clock_(clock) {
+    if (!out || (format == io::FileFormat::npy && !rows)) {
+      records_.push_back(init);
+      check(records_);
+    } else {
+      writer_.emplace(*out, format, clock, rows.value_or(0), init,
+                      [this](std::span<const io::NavRecord> records) { check(records); });
     }
-    records_.push_back(init);
-    take(records_);
-    if (!memory_)
-      thread_ = std::thread([this] { drain(); });
   }
-  Track(const Track&) = delete;
-  Track& operator=(const Track&) = delete;
-  ~Track() { stop(); }  // on an error: the thread joined, then the temporary removed with writer_
 
   /// Takes the next epochs (`epochs` is left empty, with room for the next chunk's).
   void add(std::vector<io::NavParts>& epochs) {
-    if (memory_) {
-      convert(epochs);
-      epochs.clear();
+    if (writer_) {
+      writer_->add(epochs);
       return;
     }
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return queue_.size() < kQueued; });
-    queue_.push_back(std::move(epochs));
+    const std::size_t first = records_.size();
+    for (const io::NavParts& e : epochs)
+      records_.push_back(io::to_record(e));
+    check(std::span(records_).subspan(first));
     epochs.clear();
-    if (!free_.empty()) {  // a converted chunk's storage (fresh memory costs a page fault per 4 KiB)
-      epochs = std::move(free_.back());
-      free_.pop_back();
-    }
-    changed_.notify_all();
   }
   /// Waits for the epochs to be checked and written (the file not yet in place); then the first problem of
   /// the track, as mechanize reports it (exit 1), or empty.
   std::string problem() {
-    stop();
+    if (writer_)
+      writer_->wait();
     return !pole_.problem().empty() ? pole_.problem() : nonfinite_;
   }
   /// The file into place, or the epochs written: InputError as write_nav_file's.
   void finish() {
-    stop();
-    if (!error_.empty())
-      throw io::InputError(error_);
-    if (!memory_)
+    if (writer_)
       writer_->commit();
     else if (out_)
       io::write_nav_file(*out_, records_, format_, clock_);
@@ -181,66 +158,17 @@ class Track {
   }
 
  private:
-  static constexpr std::size_t kQueued = 2;  ///< chunks waiting, at most
-
-  /// Records of the epochs: in memory kept, else written and dropped.
-  void convert(const std::vector<io::NavParts>& epochs) {
-    const std::size_t first = memory_ ? records_.size() : 0;
-    if (!memory_)
-      records_.clear();
-    for (const io::NavParts& e : epochs)
-      records_.push_back(io::to_record(e));
-    take(std::span(records_).subspan(first));
-  }
-  /// The checks of records, then (to a file) their writing.
-  void take(std::span<const io::NavRecord> records) {
+  /// The checks of records, in order (on the writer's thread when there is one).
+  void check(std::span<const io::NavRecord> records) {
     for (const io::NavRecord& e : records) {
       pole_(epoch_, e);
       if (nonfinite_.empty())
         nonfinite_ = io::nonfinite_epoch_problem(e, epoch_, info_.samples, source_);
       ++epoch_;
     }
-    if (memory_ || failed_)
-      return;
-    try {
-      writer_->write(records);
-    } catch (const io::InputError& e) {
-      error_ = e.what(), failed_ = true;
-    }
-  }
-  /// The writing thread: the queue's chunks in order, until stop().
-  void drain() {
-    std::vector<io::NavParts> chunk;
-    for (;;) {
-      {
-        std::unique_lock lock(mutex_);
-        if (chunk.capacity() > 0) {
-          chunk.clear();
-          free_.push_back(std::move(chunk));
-          chunk = {};
-        }
-        changed_.wait(lock, [&] { return !queue_.empty() || closed_; });
-        if (queue_.empty())
-          return;
-        chunk = std::move(queue_.front());
-        queue_.pop_front();
-        changed_.notify_all();
-      }
-      convert(chunk);
-    }
-  }
-  void stop() {
-    if (!thread_.joinable())
-      return;
-    {
-      std::lock_guard lock(mutex_);
-      closed_ = true;
-    }
-    changed_.notify_all();
-    thread_.join();
   }
 
-  // The thread's alone until it is joined: the checks, the records, the writer and its error.
+  // The writer's thread's alone until it is joined: the checks.
   const KernelInfo& info_;
   std::string source_;
   PoleTrackScan pole_;
@@ -249,19 +177,73 @@ class Track {
   std::optional<std::string> out_;
   io::FileFormat format_;
   const io::GpsClock& clock_;
-  bool memory_;
-  std::optional<io::NavWriter> writer_;
-  std::string error_;  ///< the file's first error
-  bool failed_ = false;
-  std::vector<io::NavRecord> records_;  ///< in memory all, else the chunk being written
-  // Shared, under mutex_.
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::deque<std::vector<io::NavParts>> queue_;
-  std::vector<std::vector<io::NavParts>> free_;  ///< converted chunks' storage, for the next
-  bool closed_ = false;
-  std::thread thread_;
+  std::vector<io::NavRecord> records_;         ///< in memory: every epoch's
+  std::optional<io::NavWriterThread> writer_;  // last: joined before the checks' state goes
 };
+
+/// Memory before reading: the file is read a chunk at a time (io::ImuStream), so per sample only its time
+/// and line (the gap check) and, where the epochs are kept until the end (standard output, a .npy file
+/// from text), its share of an output record and text (~250 B).
+void check_imu_memory(const std::string& imu_path, bool kept, const KernelInfo& info,
+                      const MemoryLimit& limit) {
+  const double lines = double(count_lines(imu_path));
+  const double per_sample =
+      2.0 * sizeof(double) + (kept ? (double(sizeof(io::NavRecord)) + 250.0) / info.samples : 0.0);
+  require_memory("--imu " + imu_path, 3.0 * double(io::ImuStream::kChunkBytes) + lines * per_sample,
+                 std::to_string(std::size_t(lines)) + " samples, " + std::to_string(int(per_sample)) +
+                     " B each, and the buffers",
+                 limit, "split the file");
+}
+
+/// The samples read after the history record (if any) and those the updates used.
+struct SamplesUsed {
+  std::size_t read = 0, used = 0;
+};
+
+/// Kernel K over the stream from `init`, chunk by chunk: each chunk's epochs to the track, each update's
+/// rotation to the validity count.
+template <class K>
+SamplesUsed mechanize_stream(io::ImuStream& imu, const io::NavRecord& init, bool history, Track& track,
+                             ValidityCount& validity) {
+  constexpr std::size_t N = K::kSamples;
+  // Room for a chunk's samples and epochs from the start: the buffers are reused, never regrown.
+  constexpr std::size_t kChunkSamples = io::ImuStream::kChunkBytes / sizeof(io::ImuRecord) + 64;
+  NavState<double> s = io::to_state(init);
+  std::vector<Increment<double>> samples;  // a chunk's, after the previous chunk's unused tail
+  std::vector<double> times;               // their records' times
+  std::vector<io::NavParts> chunk;
+  samples.reserve(kChunkSamples), times.reserve(kChunkSamples), chunk.reserve(kChunkSamples);
+  bool history_pending = history, history_dt_pending = history;
+  double t_prev = init.t, t_history = init.t;
+  SamplesUsed n;
+  for (std::span<const io::ImuRecord> records; !(records = imu.next()).empty();) {
+    for (const io::ImuRecord& r : records) {
+      if (history_pending) {  // the record at t0: the previous sample of the first update
+        s.dtheta_prev = r.dtheta, s.dvel_prev = r.dvel, t_history = r.t;
+        history_pending = false;
+        continue;
+      }
+      if (history_dt_pending) {  // its interval: the first one, its own began before the file
+        s.dt_prev = r.t - t_history;
+        history_dt_pending = false;
+      }
+      samples.push_back({r.dtheta, r.dvel, r.t - t_prev});
+      times.push_back(r.t);
+      t_prev = r.t;
+    }
+    const std::size_t used = mechanize<K>(s, samples, [&](std::size_t last, const NavState<double>& st) {
+      validity(std::span(samples).subspan(last + 1 - N, N), times[last]);
+      chunk.push_back(io::nav_parts(times[last], st));
+    });
+    n.used += used;
+    track.add(chunk);
+    samples.erase(samples.begin(), samples.begin() + std::ptrdiff_t(used));
+    times.erase(times.begin(), times.begin() + std::ptrdiff_t(used));
+  }
+  n.read = n.used + samples.size();
+  return n;
+}
+
 }  // namespace
 
 int cmd_mechanize(int argc, char** argv, int first) {
@@ -270,10 +252,8 @@ int cmd_mechanize(int argc, char** argv, int first) {
   opts.add(*app);
   if (!parse(*app, argc, argv, first))
     return print_help(*app);
-  const std::string& kernel = opts.kernel;
   const std::string& imu_path = *opts.imu.imu;
   const auto& init_text = opts.init.init;
-  const auto& init_file = opts.init.init_file;
   const auto& out = opts.out;
   const bool history = opts.imu.history();
   const auto init_format = opts.init.read_format();
@@ -282,34 +262,20 @@ int cmd_mechanize(int argc, char** argv, int first) {
   opts.gravity.apply();
   const MemoryLimit limit = MemoryLimit::from(opts.max_memory);
   opts.init.check();
-  const KernelInfo& info = io::require_kernel(kernel, "--kernel");
+  const KernelInfo& info = io::require_kernel(opts.kernel, "--kernel");
 
   const io::NavRecord init = init_text ? io::parse_nav_record(*init_text, "--init")
-                                       : io::read_first_nav_record(*init_file, clock, init_format);
-  io::check_plausible(init, init_text ? "--init" : *init_file + ":1", opts.init.bounds);
-  check_start_off_pole(init, info, init_text ? "--init" : *init_file + ":1");
+                                       : io::read_first_nav_record(*opts.init.init_file, clock, init_format);
+  io::check_plausible(init, init_text ? "--init" : *opts.init.init_file + ":1", opts.init.bounds);
+  check_start_off_pole(init, info, init_text ? "--init" : *opts.init.init_file + ":1");
   if (out_format == io::FileFormat::kf_gins)  // later epochs only go forward from it
     clock.to_gps(init.t, "--format kf-gins: the initial state");
   io::ImuReadOptions read = opts.imu.read_options();
   read.t0 = init.t;
-  // Memory before reading: the file is read a chunk at a time (io::ImuStream), so per sample only its time
-  // and line (the gap check) and, where the epochs are kept until the end (standard output, a .npy file
-  // from text), its share of an output record and text (~250 B).
   const bool npy_in = io::format_of(imu_path) == io::FileFormat::npy;
-  const bool kept = !out || (out_format == io::FileFormat::npy && !npy_in);
-  {
-    const double lines = double(count_lines(imu_path));
-    const double per_sample =
-        2.0 * sizeof(double) + (kept ? (double(sizeof(io::NavRecord)) + 250.0) / info.samples : 0.0);
-    require_memory("--imu " + imu_path, 3.0 * double(io::ImuStream::kChunkBytes) + lines * per_sample,
-                   std::to_string(std::size_t(lines)) + " samples, " + std::to_string(int(per_sample)) +
-                       " B each, and the buffers",
-                   limit, "split the file");
-  }
+  check_imu_memory(imu_path, !out || (out_format == io::FileFormat::npy && !npy_in), info, limit);
   io::ImuStream imu(imu_path, read);
   const std::size_t N = std::size_t(info.samples);
-  // Room for a chunk's samples and epochs from the start: the buffers are reused, never regrown.
-  constexpr std::size_t kChunkSamples = io::ImuStream::kChunkBytes / sizeof(io::ImuRecord) + 64;
   const std::size_t skipped = history ? 1 : 0;  // records before the first sample
   // The epochs a .npy IMU file gives when it is read through: its header states them.
   const std::optional<std::size_t> epochs =
@@ -317,48 +283,15 @@ int cmd_mechanize(int argc, char** argv, int first) {
                  : std::nullopt;
   Track track(init, info, imu_path, out, out_format, clock, epochs);
   ValidityCount validity(info);
-  std::size_t samples_read = 0, used = 0;
-  std::vector<io::NavParts> chunk;
-  with_kernel(kernel, [&]<class K>() {
-    NavState<double> s = io::to_state(init);
-    std::vector<Increment<double>> samples;  // a chunk's, after the previous chunk's unused tail
-    std::vector<double> times;               // their records' times
-    samples.reserve(kChunkSamples), times.reserve(kChunkSamples), chunk.reserve(kChunkSamples);
-    bool history_pending = history, history_dt_pending = history;
-    double t_prev = init.t, t_history = init.t;
-    for (std::span<const io::ImuRecord> records; !(records = imu.next()).empty();) {
-      for (const io::ImuRecord& r : records) {
-        if (history_pending) {  // the record at t0: the previous sample of the first update
-          s.dtheta_prev = r.dtheta, s.dvel_prev = r.dvel, t_history = r.t;
-          history_pending = false;
-          continue;
-        }
-        if (history_dt_pending) {  // its interval: the first one, its own began before the file
-          s.dt_prev = r.t - t_history;
-          history_dt_pending = false;
-        }
-        samples.push_back({r.dtheta, r.dvel, r.t - t_prev});
-        times.push_back(r.t);
-        t_prev = r.t;
-      }
-      const std::size_t n = mechanize<K>(s, samples, [&](std::size_t last, const NavState<double>& st) {
-        validity(std::span(samples).subspan(last + 1 - N, N), times[last]);
-        chunk.push_back(io::nav_parts(times[last], st));
-      });
-      used += n;
-      track.add(chunk);
-      samples.erase(samples.begin(), samples.begin() + std::ptrdiff_t(n));
-      times.erase(times.begin(), times.begin() + std::ptrdiff_t(n));
-    }
-    samples_read = used + samples.size();
-  });
-  if (history && samples_read == 0)
+  SamplesUsed n;
+  with_kernel(opts.kernel, [&]<class K>() { n = mechanize_stream<K>(imu, init, history, track, validity); });
+  if (history && n.read == 0)
     throw io::InputError(imu_path + ": only the history record at t0; no sample after it to mechanize");
-  validity.warn(used / N);
-  if (used < samples_read)
+  validity.warn(n.used / N);
+  if (n.used < n.read)
     std::fprintf(stderr,
                  "strapbench mechanize: note: the last %zu sample(s) of %s do not fill a %s update; unused\n",
-                 samples_read - used, imu_path.c_str(), kernel.c_str());
+                 n.read - n.used, imu_path.c_str(), opts.kernel.c_str());
   // A NED kernel near the pole, or checked inputs that still take a kernel where its arithmetic overflows:
   // say where, write nothing.
   if (const std::string why = track.problem(); !why.empty()) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "agree.hpp"
+#include "build_paths.hpp"
 #include "commands.hpp"
 #include "memory.hpp"
 #include "options.hpp"
@@ -18,13 +19,6 @@
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/montecarlo/run.hpp"
 #include "strapbench/parallel/world.hpp"
-
-#ifndef STRAPBENCH_MONTECARLO_PLOT_SCRIPT
-#define STRAPBENCH_MONTECARLO_PLOT_SCRIPT ""
-#endif
-#ifndef STRAPBENCH_SYSTEM_PYTHON3
-#define STRAPBENCH_SYSTEM_PYTHON3 "/usr/bin/python3"
-#endif
 
 namespace strapbench::cli {
 
@@ -111,10 +105,8 @@ int cmd_montecarlo(int argc, char** argv, int first) {
   app->description(kDescription);
   MonteCarloOptions opts;
   opts.add(*app);
-  bool run = false;
-  agree([&] { run = parse(*app, argc, argv, first); });
-  if (!run)
-    return parallel::root() ? print_help(*app) : 0;
+  if (!parse_agreed(*app, argc, argv, first))
+    return 0;
   montecarlo::Options& opt = opts.run;
   std::string out;
   bool no_plot = false;

@@ -18,11 +18,13 @@
 #include "options.hpp"
 #include "pole.hpp"
 #include "strapbench/engine/catalogue_batches.hpp"
+#include "strapbench/io/atomic_file.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/imu_file.hpp"
 #include "strapbench/io/nav_file.hpp"
 #include "strapbench/io/record_checks.hpp"
 #include "strapbench/io/text_table.hpp"
+#include "strapbench/io/track_files.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 #include "strapbench/parallel/world.hpp"
 
@@ -177,55 +179,6 @@ std::string nonfinite_field(const io::NavRecord& r) {
   return "its history (the next update's input)";
 }
 
-/// --out: every vehicle's track, buffered and appended to DIR/vehicle_<i>.nav.tmp when the buffer holds
-/// kBufferRecords records, so that memory stays bounded whatever the epochs; renamed when the run ends.
-class TrackWriter {
- public:
-  static constexpr std::size_t kBufferRecords = std::size_t(1) << 20;  // 80 MB of records
-  TrackWriter(std::string dir, std::size_t first, std::size_t n, io::FileFormat format,
-              const io::GpsClock& clock)
-      : dir_(std::move(dir)), first_(first), buf_(n), format_(format), clock_(clock) {}
-  void add(std::size_t i, const io::NavRecord& r) {
-    buf_[i].push_back(r);
-    if (++held_ >= kBufferRecords)
-      flush();
-  }
-  void flush() {
-    for (std::size_t i = 0; i < buf_.size(); ++i) {
-      if (buf_[i].empty())
-        continue;
-      const std::string tmp = path(i) + ".tmp";
-      std::FILE* f = std::fopen(tmp.c_str(), started_ ? "ab" : "wb");
-      const std::string text = io::format_nav(buf_[i], format_, clock_);
-      if (!f || std::fwrite(text.data(), 1, text.size(), f) != text.size() || std::fclose(f) != 0)
-        throw io::InputError(io::where(path(i), 0, "cannot write"));
-      buf_[i].clear();
-      buf_[i].shrink_to_fit();
-    }
-    held_ = 0;
-    started_ = true;
-  }
-  /// Renames the finite vehicles' files into place; removes the others' (nothing half-done).
-  void finish(const std::vector<bool>& bad) {
-    flush();
-    for (std::size_t i = 0; i < buf_.size(); ++i) {
-      const std::string tmp = path(i) + ".tmp";
-      if (bad[i] ? std::remove(tmp.c_str()) != 0 : std::rename(tmp.c_str(), path(i).c_str()) != 0)
-        throw io::InputError(io::where(path(i), 0, "cannot replace"));
-    }
-  }
-
- private:
-  std::string path(std::size_t i) const { return dir_ + "/vehicle_" + std::to_string(first_ + i) + ".nav"; }
-  std::string dir_;
-  std::size_t first_;
-  std::vector<std::vector<io::NavRecord>> buf_;
-  io::FileFormat format_;
-  io::GpsClock clock_;
-  std::size_t held_ = 0;
-  bool started_ = false;
-};
-
 std::string expand(const std::string& pattern, std::size_t i) {
   const auto at = pattern.find("{}");
   if (at == std::string::npos)
@@ -233,190 +186,374 @@ std::string expand(const std::string& pattern, std::size_t i) {
   return pattern.substr(0, at) + std::to_string(i) + pattern.substr(at + 2);
 }
 
-/// This rank's vehicles, `first` … `first + inits.size() − 1` of the run, through kernel K; per-vehicle files
-/// written here (or one --out-file, one process), the final states and the non-finite vehicles gathered to
-/// rank 0 in vehicle order. Output is streamed: per output epoch (--out-file) or per buffer (--out).
-/// Collective.
-template <class K>
-int propagate(std::size_t n_total, std::size_t first, const std::vector<io::NavRecord>& inits,
-              const std::vector<std::vector<io::ImuRecord>>& imu,
-              const std::vector<std::vector<Increment<double>>>& incs,
-              const std::vector<Increment<double>>& previous, bool shared, batch::Order order, int threads,
-              std::size_t block, const std::optional<std::string>& out,
-              const std::optional<std::string>& out_file, std::size_t every, bool timing,
-              const std::string& kernel, io::FileFormat format, const io::GpsClock& clock) {
-  constexpr std::size_t S = K::kSamples;
-  const std::size_t n = inits.size();
+/// What propagate runs on this rank, read and checked on every rank before any work.
+struct PropagateInputs {
+  std::size_t n_total = 0;           ///< the run's vehicles
+  parallel::Range mine;              ///< this rank's
+  bool shared = false;               ///< one IMU stream for every vehicle
+  std::vector<io::NavRecord> inits;  // this rank's
+  std::vector<std::vector<io::ImuRecord>> imu;
+  std::vector<std::vector<Increment<double>>> incs;
+  std::vector<Increment<double>> previous;  ///< --first-sample history: per stream
+  io::FileFormat format = io::FileFormat::text;
+  io::GpsClock clock;
+  batch::Order order = batch::Order::vehicle_major;
+
+  /// The IMU stream of vehicle i (of this rank).
+  const std::vector<io::ImuRecord>& imu_of(std::size_t i) const { return imu[shared ? 0 : i]; }
+};
+
+/// The epochs every rank's vehicles run (the shortest stream's), with a note when samples are left over.
+std::size_t usable_epochs(const PropagateInputs& in, std::size_t S) {
   std::size_t local_samples = std::numeric_limits<std::uint64_t>::max();
-  for (const auto& v : incs)
+  for (const auto& v : in.incs)
     local_samples = std::min(local_samples, v.size());
   const std::size_t samples = parallel::min(local_samples);  // over every rank's streams
   std::uint64_t uneven = 0;
-  for (const auto& v : incs)
+  for (const auto& v : in.incs)
     uneven += v.size() != samples;
   const std::size_t epochs = samples / S;
   if ((samples % S != 0 || parallel::sum(uneven) != 0) && parallel::root())
     std::fprintf(stderr, "strapbench propagate: note: %zu sample(s) per vehicle used (%zu epochs of %zu)\n",
                  epochs * S, epochs, S);
+  return epochs;
+}
 
+std::vector<NavState<double>> initial_states(const PropagateInputs& in) {
   std::vector<NavState<double>> states;
-  states.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    NavState<double> s = io::to_state(inits[i]);
-    if (!previous.empty()) {  // --first-sample history: each stream's first record, the previous sample
-      const Increment<double>& p = previous[shared ? 0 : i];
+  states.reserve(in.inits.size());
+  for (std::size_t i = 0; i < in.inits.size(); ++i) {
+    NavState<double> s = io::to_state(in.inits[i]);
+    if (!in.previous.empty()) {  // --first-sample history: each stream's first record, the previous sample
+      const Increment<double>& p = in.previous[in.shared ? 0 : i];
       s.dtheta_prev = p.dtheta, s.dvel_prev = p.dvel, s.dt_prev = p.dt;
     }
     states.push_back(s);
   }
-  batch::VehicleBatch<K> b(states, {.threads = threads});
+  return states;
+}
 
-  const bool tracks = out || out_file;
-  std::optional<TrackWriter> writer;
-  if (out) {
-    writer.emplace(*out, first, n, format, clock);
-    for (std::size_t i = 0; i < n; ++i)
-      writer->add(i, inits[i]);
+/// The outputs of the output epochs: --out's per-vehicle tracks or --out-file's lines, one per vehicle in
+/// vehicle order at each output epoch, written as each is reached; in place at the end, or not at all.
+class Outputs {
+ public:
+  Outputs(const PropagateOptions& opts, const PropagateInputs& in) : format_(in.format), clock_(in.clock) {
+    const std::size_t n = in.inits.size();
+    if (opts.out) {
+      tracks_.emplace(*opts.out, in.mine.first, n, format_, clock_);
+      for (std::size_t i = 0; i < n; ++i)
+        tracks_->add(i, in.inits[i]);
+    }
+    if (opts.out_file) {
+      file_.emplace(*opts.out_file);
+      epoch(n, [&](std::size_t i) { return in.inits[i]; });
+    }
   }
-  std::FILE* stream = nullptr;
-  const std::string stream_tmp = out_file ? *out_file + ".tmp" : "";
-  auto write_epoch = [&](auto&& time_of) {  // --out-file: one line per vehicle, vehicle order
+  /// The records of an output epoch, `rec(i)` vehicle i's.
+  template <class Rec>
+  void epoch(std::size_t n, Rec&& rec) {
+    if (tracks_)
+      for (std::size_t i = 0; i < n; ++i)
+        tracks_->add(i, rec(i));
+    if (!file_)
+      return;
     std::vector<io::NavRecord> recs(n);
     for (std::size_t i = 0; i < n; ++i)
-      recs[i] = time_of(i);
-    std::string text = io::format_nav(recs, format, clock);
-    if (std::ftell(stream) > 0 && !text.empty() && text[0] == '#')
+      recs[i] = rec(i);
+    std::string text = io::format_nav(recs, format_, clock_);
+    if (file_started_ && !text.empty() && text[0] == '#')
       text.erase(0, text.find('\n') + 1);  // the column header once, at the top
-    if (std::fwrite(text.data(), 1, text.size(), stream) != text.size())
-      throw io::InputError(io::where(*out_file, 0, "write failed"));
-  };
-  if (out_file) {
-    stream = std::fopen(stream_tmp.c_str(), "wb");
-    if (!stream)
-      throw io::InputError(io::where(*out_file, 0, "cannot write"));
-    write_epoch([&](std::size_t i) { return inits[i]; });
+    file_->write(text.data(), text.size());
+    file_started_ = file_started_ || !text.empty();
   }
-  // Blocks end at every output epoch and hold at most --block epochs: the memory is that of one block.
-  const std::size_t chunk = std::max<std::size_t>(1, block);
-  const std::size_t stride = tracks ? every : epochs;
-  // The first vehicle found non-finite: at the end of the block where the engine's record shows it.
-  std::size_t known_bad = b.nonfinite_count(), bad_epoch = 0, bad_vehicle = 0;
-  std::string bad_what;
-  bool bad_found = known_bad > 0;
-  if (bad_found) {
-    const auto flags = b.nonfinite();
-    bad_vehicle = std::size_t(std::find(flags.begin(), flags.end(), true) - flags.begin());
-    bad_what = nonfinite_field(inits[bad_vehicle]);
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  double busy = 0.0;
-  batch::IncrementBlock in;
-  for (std::size_t e0 = 0; n > 0 && e0 < epochs;) {
-    const std::size_t next_output = std::min(epochs, (e0 / stride + 1) * stride);
-    const std::size_t ne = std::min(chunk, next_output - e0);
-    if (in.epochs() != ne)  // one block, reused: allocated at most three times; one pack for a shared stream
-      in = shared ? b.make_shared_increments(ne) : b.make_increments(ne);
-    for (std::size_t k = 0; k < ne * S; ++k) {
-      if (shared) {
-        in.set_all(k, incs[0][e0 * S + k]);
-      } else {
-        for (std::size_t i = 0; i < n; ++i)
-          in.set(i, k, incs[i][e0 * S + k]);
-      }
-    }
-    const auto s0 = std::chrono::steady_clock::now();
-    b.run(in, order);
-    busy += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
-    e0 += ne;
-    const std::size_t last = e0 * S - 1;  // the sample that closes this block
-    if (!bad_found && b.nonfinite_count() > known_bad) {
-      const auto flags = b.nonfinite();
-      bad_found = true;
-      bad_epoch = e0;
-      bad_vehicle = std::size_t(std::find(flags.begin(), flags.end(), true) - flags.begin());
-      bad_what = nonfinite_field(io::to_record(imu[shared ? 0 : bad_vehicle][last].t, b.state(bad_vehicle)));
-    }
-    if (tracks && (e0 % every == 0 || e0 == epochs)) {
-      auto rec = [&](std::size_t i) { return io::to_record(imu[shared ? 0 : i][last].t, b.state(i)); };
-      if (writer)
-        for (std::size_t i = 0; i < n; ++i)
-          writer->add(i, rec(i));
-      if (stream)
-        write_epoch(rec);
-    }
-  }
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  busy = parallel::max(busy);  // the slowest rank's
-  const double total_max = parallel::max(total);
-  if (timing && parallel::root()) {
-    const std::string where = parallel::size() > 1 ? std::to_string(parallel::size()) + " rank(s) x " +
-                                                         std::to_string(b.thread_count()) + " thread(s)"
-                                                   : std::to_string(b.thread_count()) + " thread(s)";
-    std::fprintf(stderr,
-                 "strapbench propagate: %s, %zu vehicles x %zu epochs on %s, %s order: %.3g vehicle-steps/s "
-                 "in the engine (%.3g s), %.3g s with filling the blocks%s\n",
-                 kernel.c_str(), n_total, epochs, where.c_str(),
-                 order == batch::Order::vehicle_major ? "vehicle" : "epoch",
-                 double(n_total) * double(epochs) / busy, busy, total_max, tracks ? " and writing" : "");
+  /// The finite vehicles' tracks into place, the others' removed; the --out-file into place unless any
+  /// vehicle of the run went non-finite (`bad_found`).
+  void finish(const std::vector<bool>& bad_mine, bool bad_found) {
+    if (tracks_)
+      tracks_->finish(bad_mine);
+    if (file_ && !bad_found)
+      file_->commit();
   }
 
-  const std::vector<bool> bad_mine = b.nonfinite();
-  if (writer)
-    writer->finish(bad_mine);
-  if (stream) {
-    const bool ok = std::fclose(stream) == 0;
-    if (!ok || bad_found ? std::remove(stream_tmp.c_str()) != 0 || !ok
-                         : std::rename(stream_tmp.c_str(), out_file->c_str()) != 0)
-      throw io::InputError(io::where(*out_file, 0, "cannot write"));
-  }
-  if (!tracks) {
-    constexpr std::size_t kRecord = sizeof(io::NavRecord) / sizeof(double);
-    static_assert(sizeof(io::NavRecord) == kRecord * sizeof(double), "a record is its doubles");
-    std::vector<double> mine(n * kRecord);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double t = epochs ? imu[shared ? 0 : i][epochs * S - 1].t : inits[i].t;
-      const io::NavRecord r = io::to_record(t, b.state(i));
-      std::memcpy(mine.data() + i * kRecord, &r, sizeof r);
+ private:
+  io::FileFormat format_;
+  const io::GpsClock& clock_;
+  std::optional<io::TrackFiles> tracks_;
+  std::optional<io::AtomicFile> file_;
+  bool file_started_ = false;
+};
+
+/// The first vehicle found non-finite: at the end of the block where the engine's record shows it.
+struct FirstBad {
+  bool found = false;
+  std::size_t epoch = 0, vehicle = 0;
+  std::string what;
+};
+
+/// Fills `block` with epochs e0 … e0 + ne − 1 of every stream.
+void fill_block(batch::IncrementBlock& block, const PropagateInputs& in, std::size_t e0, std::size_t ne,
+                std::size_t S) {
+  for (std::size_t k = 0; k < ne * S; ++k) {
+    if (in.shared) {
+      block.set_all(k, in.incs[0][e0 * S + k]);
+    } else {
+      for (std::size_t i = 0; i < in.inits.size(); ++i)
+        block.set(i, k, in.incs[i][e0 * S + k]);
     }
-    const std::vector<double> all = parallel::gather(mine, false);  // vehicle order: rank order
-    std::vector<io::NavRecord> finals(all.size() / kRecord);
-    if (!finals.empty())
-      std::memcpy(finals.data(), all.data(), finals.size() * sizeof(io::NavRecord));
-    if (parallel::root())
-      std::fputs(io::format_nav(finals, format, clock).c_str(), stdout);
   }
+}
+
+void print_timing(const PropagateOptions& opts, const PropagateInputs& in, std::size_t epochs, int threads,
+                  double busy, double total) {
+  const std::string where = parallel::size() > 1 ? std::to_string(parallel::size()) + " rank(s) x " +
+                                                       std::to_string(threads) + " thread(s)"
+                                                 : std::to_string(threads) + " thread(s)";
+  std::fprintf(stderr,
+               "strapbench propagate: %s, %zu vehicles x %zu epochs on %s, %s order: %.3g vehicle-steps/s "
+               "in the engine (%.3g s), %.3g s with filling the blocks%s\n",
+               opts.kernel.c_str(), in.n_total, epochs, where.c_str(),
+               in.order == batch::Order::vehicle_major ? "vehicle" : "epoch",
+               double(in.n_total) * double(epochs) / busy, busy, total,
+               (opts.out || opts.out_file) ? " and writing" : "");
+}
+
+/// Without --out or --out-file: every rank's final states to rank 0, printed there in vehicle order.
+template <class K>
+void print_finals(const PropagateInputs& in, const batch::VehicleBatch<K>& b, std::size_t epochs) {
+  constexpr std::size_t S = K::kSamples;
+  constexpr std::size_t kRecord = sizeof(io::NavRecord) / sizeof(double);
+  static_assert(sizeof(io::NavRecord) == kRecord * sizeof(double), "a record is its doubles");
+  const std::size_t n = in.inits.size();
+  std::vector<double> mine(n * kRecord);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = epochs ? in.imu_of(i)[epochs * S - 1].t : in.inits[i].t;
+    const io::NavRecord r = io::to_record(t, b.state(i));
+    std::memcpy(mine.data() + i * kRecord, &r, sizeof r);
+  }
+  const std::vector<double> all = parallel::gather(mine, false);  // vehicle order: rank order
+  std::vector<io::NavRecord> finals(all.size() / kRecord);
+  if (!finals.empty())
+    std::memcpy(finals.data(), all.data(), finals.size() * sizeof(io::NavRecord));
+  if (parallel::root())
+    std::fputs(io::format_nav(finals, in.format, in.clock).c_str(), stdout);
+}
+
+/// Gathers the non-finite vehicles to rank 0 and lists them there with the run's earliest; their count.
+std::uint64_t report_nonfinite(const PropagateOptions& opts, const PropagateInputs& in,
+                               const std::vector<bool>& bad_mine, const FirstBad& first_bad) {
+  const std::size_t n = in.inits.size();
   std::vector<std::uint8_t> flags(n);
   for (std::size_t i = 0; i < n; ++i)
     flags[i] = bad_mine[i];
   const std::vector<std::uint8_t> bad = parallel::gather(flags, false);
   const std::uint64_t count = parallel::sum(std::uint64_t(std::count(flags.begin(), flags.end(), 1)));
   // Each rank's first non-finite vehicle (epoch, global index), to rank 0: the run's earliest is named.
-  const double first_mine[2] = {bad_found ? double(bad_epoch) : -1.0, double(first + bad_vehicle)};
+  const double first_mine[2] = {first_bad.found ? double(first_bad.epoch) : -1.0,
+                                double(in.mine.first + first_bad.vehicle)};
   const std::vector<double> firsts = parallel::gather(first_mine, false);
   std::size_t pick = firsts.size();
   for (std::size_t r = 0; r + 1 < firsts.size(); r += 2)
     if (firsts[r] >= 0 && (pick == firsts.size() || firsts[r] < firsts[pick]))
       pick = r;
-  if (count && parallel::root()) {
-    std::string list;
-    std::size_t listed = 0;
-    for (std::size_t i = 0; i < bad.size() && listed < 20; ++i)
-      if (bad[i])
-        list += (listed++ ? ", " : "") + std::to_string(i);
-    std::string where;
-    if (pick < firsts.size()) {
-      const std::size_t e = std::size_t(firsts[pick]), v = std::size_t(firsts[pick + 1]);
-      where = e == 0 ? "; vehicle " + std::to_string(v) + " from its initial state (" + bad_what + ")"
-                     : "; the first, vehicle " + std::to_string(v) + ", found at the end of epoch " +
-                           std::to_string(e) + (firsts.size() == 2 ? " (" + bad_what + ")" : "");
-    }
-    std::fprintf(stderr, "strapbench propagate: %llu vehicle(s) became non-finite: %s%s%s%s\n",
-                 (unsigned long long)count, list.c_str(), count > 20 ? ", ..." : "", where.c_str(),
-                 out        ? "; their --out files not written"
-                 : out_file ? "; --out-file not written"
-                            : "");
+  if (!count || !parallel::root())
+    return count;
+  std::string list;
+  std::size_t listed = 0;
+  for (std::size_t i = 0; i < bad.size() && listed < 20; ++i)
+    if (bad[i])
+      list += (listed++ ? ", " : "") + std::to_string(i);
+  std::string where;
+  if (pick < firsts.size()) {
+    const std::size_t e = std::size_t(firsts[pick]), v = std::size_t(firsts[pick + 1]);
+    where = e == 0 ? "; vehicle " + std::to_string(v) + " from its initial state (" + first_bad.what + ")"
+                   : "; the first, vehicle " + std::to_string(v) + ", found at the end of epoch " +
+                         std::to_string(e) + (firsts.size() == 2 ? " (" + first_bad.what + ")" : "");
   }
-  return count ? 1 : 0;
+  std::fprintf(stderr, "strapbench propagate: %llu vehicle(s) became non-finite: %s%s%s%s\n",
+               (unsigned long long)count, list.c_str(), count > 20 ? ", ..." : "", where.c_str(),
+               opts.out        ? "; their --out files not written"
+               : opts.out_file ? "; --out-file not written"
+                               : "");
+  return count;
+}
+
+/// This rank's vehicles, `in.mine` of the run, through kernel K; per-vehicle files written here (or one
+/// --out-file, one process), the final states and the non-finite vehicles gathered to rank 0 in vehicle
+/// order. Output is streamed: per output epoch (--out-file) or per buffer (--out). Collective.
+template <class K>
+int propagate(const PropagateOptions& opts, const PropagateInputs& in) {
+  constexpr std::size_t S = K::kSamples;
+  const std::size_t n = in.inits.size();
+  const std::size_t epochs = usable_epochs(in, S);
+  batch::VehicleBatch<K> b(initial_states(in), {.threads = opts.threads});
+  const bool tracks = opts.out || opts.out_file;
+  Outputs outputs(opts, in);
+  // Blocks end at every output epoch and hold at most --block epochs: the memory is that of one block.
+  const std::size_t chunk = std::max<std::size_t>(1, opts.block);
+  const std::size_t stride = tracks ? opts.every : epochs;
+  FirstBad first_bad;
+  std::size_t known_bad = b.nonfinite_count();
+  auto find_bad = [&](std::size_t e0, auto&& record_of) {
+    const auto flags = b.nonfinite();
+    first_bad = {true, e0, std::size_t(std::find(flags.begin(), flags.end(), true) - flags.begin()), ""};
+    first_bad.what = nonfinite_field(record_of(first_bad.vehicle));
+  };
+  if (known_bad > 0)
+    find_bad(0, [&](std::size_t i) { return in.inits[i]; });
+  const auto t0 = std::chrono::steady_clock::now();
+  double busy = 0.0;
+  batch::IncrementBlock block;
+  for (std::size_t e0 = 0; n > 0 && e0 < epochs;) {
+    const std::size_t next_output = std::min(epochs, (e0 / stride + 1) * stride);
+    const std::size_t ne = std::min(chunk, next_output - e0);
+    if (block.epochs() != ne)  // one block, reused: allocated at most three times; one pack if shared
+      block = in.shared ? b.make_shared_increments(ne) : b.make_increments(ne);
+    fill_block(block, in, e0, ne, S);
+    const auto s0 = std::chrono::steady_clock::now();
+    b.run(block, in.order);
+    busy += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+    e0 += ne;
+    const std::size_t last = e0 * S - 1;  // the sample that closes this block
+    auto rec = [&](std::size_t i) { return io::to_record(in.imu_of(i)[last].t, b.state(i)); };
+    if (!first_bad.found && b.nonfinite_count() > known_bad)
+      find_bad(e0, rec);
+    if (tracks && (e0 % opts.every == 0 || e0 == epochs))
+      outputs.epoch(n, rec);
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  busy = parallel::max(busy);  // the slowest rank's
+  const double total_max = parallel::max(total);
+  if (opts.timing && parallel::root())
+    print_timing(opts, in, epochs, b.thread_count(), busy, total_max);
+  const std::vector<bool> bad_mine = b.nonfinite();
+  outputs.finish(bad_mine, first_bad.found);
+  if (!tracks)
+    print_finals(in, b, epochs);
+  return report_nonfinite(opts, in, bad_mine, first_bad) ? 1 : 0;
+}
+
+/// The refusals of option combinations, before any file is read.
+void check_options(const PropagateOptions& opts, const CLI::App& app, io::FileFormat format) {
+  if (opts.out && opts.out_file)
+    throw io::InputError("give at most one of --out, --out-file");
+  if (opts.out_file)
+    io::check_format_path(format, *opts.out_file, "--out-file");
+  if (opts.out_file && parallel::size() > 1)
+    throw io::InputError("--out-file: one process only (under mpirun use --out DIR)");
+  opts.init.check();
+  if (opts.imu.imu.has_value() == opts.imu_each.has_value())
+    throw io::InputError("give exactly one of --imu, --imu-each");
+  if (app.count("--n") && !opts.init.init)
+    throw io::InputError("--n: only with --init (--init-file gives one vehicle per line)");
+  if (opts.out && !std::filesystem::is_directory(*opts.out))
+    throw io::InputError("--out: '" + *opts.out + "' is not a directory");
+}
+
+/// Memory before anything in proportion to the run is allocated (check_memory), for `imu_samples` IMU
+/// samples in all.
+void check_run_memory(const PropagateOptions& opts, const PropagateInputs& in, double imu_samples,
+                      const MemoryLimit& limit) {
+  const bool tracks = opts.out || opts.out_file;
+  const std::size_t block_used = tracks ? std::min(opts.block, opts.every) : opts.block;
+  const double buffer = opts.out ? double(io::TrackFiles::kBufferRecords) * (sizeof(io::NavRecord) + 250.0)
+                        : opts.out_file ? double(in.mine.size()) * (sizeof(io::NavRecord) + 250.0)
+                                        : 0.0;
+  check_memory(in.n_total, in.mine.size(), find_kernel_info(opts.kernel)->samples, block_used, imu_samples,
+               in.shared, buffer, limit);
+}
+
+/// --init: --n copies of one state, this rank's share of them (the state's time returned); the memory checked
+/// first (the IMU streams' lines counted, the first vehicle's file for every one of --n copies).
+double init_copies(const PropagateOptions& opts, PropagateInputs& in, const MemoryLimit& limit) {
+  in.n_total = opts.n;
+  in.mine = parallel::owned(in.n_total, opts.vehicle_block, parallel::rank(), parallel::size());
+  check_run_memory(opts, in,
+                   in.shared
+                       ? double(count_lines(*opts.imu.imu))
+                       : double(count_lines(expand(*opts.imu_each, in.mine.first))) * double(in.mine.size()),
+                   limit);
+  const io::NavRecord init = io::parse_nav_record(*opts.init.init, "--init");
+  io::check_plausible(init, "--init");
+  check_start_off_pole(init, *find_kernel_info(opts.kernel), "--init");
+  in.inits.assign(in.mine.size(), init);
+  return init.t;
+}
+
+/// --init-file: one vehicle per line, this rank's share of them, each checked (the first one's time
+/// returned); the memory checked when the
+/// IMU stream is shared (else by the caller, every vehicle's file counted).
+double init_file(const PropagateOptions& opts, PropagateInputs& in, const MemoryLimit& limit) {
+  const std::string& path = *opts.init.init_file;
+  std::vector<io::NavRecord> all = io::read_nav_file(path, in.clock, opts.init.read_format());
+  if (all.empty())
+    throw io::InputError(io::where(path, 0, "no initial state in the file"));
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const std::string where = io::where(path, 0, "vehicle " + std::to_string(i));
+    io::check_plausible(all[i], where);
+    check_start_off_pole(all[i], *find_kernel_info(opts.kernel), where);
+  }
+  in.n_total = all.size();
+  in.mine = parallel::owned(in.n_total, opts.vehicle_block, parallel::rank(), parallel::size());
+  in.inits.assign(all.begin() + std::ptrdiff_t(in.mine.first), all.begin() + std::ptrdiff_t(in.mine.last));
+  if (in.shared)
+    check_run_memory(opts, in, double(count_lines(*opts.imu.imu)), limit);
+  if (opts.imu.imu)
+    for (const auto& r : all)
+      if (r.t != all[0].t)
+        throw io::InputError("--imu: a shared IMU file needs every initial state at the same time");
+  return all[0].t;
+}
+
+/// One shared stream (its first interval starts at the first vehicle's time), read by every rank, or one
+/// stream per vehicle, read by the rank that owns it. With --first-sample history each stream's first record
+/// (at its t0) becomes its vehicles' previous sample, and the stream and its time tags start after it
+/// (io::split_history, as in mechanize).
+void read_streams(const PropagateOptions& opts, PropagateInputs& in, double t0) {
+  io::ImuReadOptions read = opts.imu.read_options();
+  const bool history = opts.imu.history();
+  auto add_stream = [&](const std::string& path, double t_init) {
+    read.t0 = t_init;
+    in.imu.push_back(io::read_imu_file(path, read));
+    if (!history) {
+      in.incs.push_back(io::to_increments(in.imu.back(), t_init));
+      return;
+    }
+    io::ImuWithHistory split = io::split_history(in.imu.back(), t_init, path);
+    in.imu.back().erase(in.imu.back().begin());
+    in.incs.push_back(std::move(split.samples));
+    in.previous.push_back(split.previous);
+  };
+  if (opts.imu.imu) {
+    add_stream(*opts.imu.imu, t0);
+  } else {
+    for (std::size_t i = 0; i < in.inits.size(); ++i)
+      add_stream(expand(*opts.imu_each, in.mine.first + i), in.inits[i].t);
+  }
+}
+
+/// Every input of this rank (each reads the shared IMU file, or its own vehicles' files), checked.
+PropagateInputs read_inputs(PropagateOptions& opts, const CLI::App& app) {
+  PropagateInputs in;
+  in.format = opts.format.resolve(std::nullopt, "propagate's output", false);
+  in.clock = opts.gps_start.clock();
+  opts.gravity.apply();
+  const MemoryLimit limit = MemoryLimit::from(opts.max_memory);
+  check_options(opts, app, in.format);
+  in.shared = opts.imu.imu.has_value();
+  // The run's first vehicle's time.
+  const double t0 = opts.init.init ? init_copies(opts, in, limit) : init_file(opts, in, limit);
+  if (opts.imu_each && opts.init.init_file) {  // exact: every vehicle's file counted
+    double imu_samples = 0;
+    for (std::size_t i = 0; i < in.inits.size(); ++i)
+      imu_samples += double(count_lines(expand(*opts.imu_each, in.mine.first + i)));
+    check_run_memory(opts, in, imu_samples, limit);
+  }
+  read_streams(opts, in, t0);
+  if (in.format == io::FileFormat::kf_gins)  // every output time is at or after its vehicle's initial one
+    for (const io::NavRecord& r : in.inits)
+      in.clock.to_gps(r.t, "--format kf-gins: an initial state");
+  in.order = opts.order == "epoch" ? batch::Order::epoch_major : batch::Order::vehicle_major;
+  return in;
 }
 }  // namespace
 
@@ -424,135 +561,13 @@ int cmd_propagate(int argc, char** argv, int first) {
   auto app = make_app(kUsage, kFooter);
   PropagateOptions opts;
   opts.add(*app);
-  bool run = false;
-  agree([&] { run = parse(*app, argc, argv, first); });
-  if (!run)
-    return parallel::root() ? print_help(*app) : 0;
-  const std::string& kernel = opts.kernel;
-  const std::optional<std::string>& out = opts.out;
-  const std::optional<std::string>& out_file = opts.out_file;
-  batch::Order order = batch::Order::vehicle_major;
-  const int threads = opts.threads;
-  const std::size_t block = opts.block, every = opts.every;
-  std::size_t n_total = 0;
-  const bool timing = opts.timing;
-  bool shared = false;
-  parallel::Range mine;
-  std::vector<io::NavRecord> inits;  // this rank's
-  std::vector<std::vector<io::ImuRecord>> imu;
-  std::vector<std::vector<Increment<double>>> incs;
-  std::vector<Increment<double>> previous;  // --first-sample history: per stream
-  io::FileFormat format = io::FileFormat::text;
-  io::GpsClock clock;
-  // Every input on every rank (each reads the shared IMU file, or its own vehicles' files) before any work;
-  // then the ranks agree.
-  agree([&] {
-    const auto& init_text = opts.init.init;
-    const auto& init_file = opts.init.init_file;
-    const auto& imu_shared = opts.imu.imu;
-    const auto& imu_each = opts.imu_each;
-    const auto init_format = opts.init.read_format();
-    format = opts.format.resolve(std::nullopt, "propagate's output", false);
-    clock = opts.gps_start.clock();
-    opts.gravity.apply();
-    const MemoryLimit limit = MemoryLimit::from(opts.max_memory);
-    if (out && out_file)
-      throw io::InputError("give at most one of --out, --out-file");
-    if (out_file)
-      io::check_format_path(format, *out_file, "--out-file");
-    const bool history = opts.imu.history();
-    if (out_file && parallel::size() > 1)
-      throw io::InputError("--out-file: one process only (under mpirun use --out DIR)");
-    io::ImuReadOptions read = opts.imu.read_options();
-    opts.init.check();
-    if (imu_shared.has_value() == imu_each.has_value())
-      throw io::InputError("give exactly one of --imu, --imu-each");
-    if (app->count("--n") && !init_text)
-      throw io::InputError("--n: only with --init (--init-file gives one vehicle per line)");
-    const std::size_t vehicle_block = opts.vehicle_block;
-    if (out && !std::filesystem::is_directory(*out))
-      throw io::InputError("--out: '" + *out + "' is not a directory");
-
-    // Memory before anything in proportion to the run is allocated: the IMU streams' lines counted (the
-    // first vehicle's file for every one of --n copies), the engine's rows and blocks, the output buffers.
-    shared = imu_shared.has_value();
-    const std::size_t block_used = (out || out_file) ? std::min(block, every) : block;
-    auto memory_check = [&](double imu_samples) {
-      const double buffer = out        ? double(TrackWriter::kBufferRecords) * (sizeof(io::NavRecord) + 250.0)
-                            : out_file ? double(mine.size()) * (sizeof(io::NavRecord) + 250.0)
-                                       : 0.0;
-      check_memory(n_total, mine.size(), find_kernel_info(kernel)->samples, block_used, imu_samples, shared,
-                   buffer, limit);
-    };
-    double t0 = 0.0;  // the run's first vehicle's time
-    if (init_text) {
-      n_total = opts.n;
-      mine = parallel::owned(n_total, vehicle_block, parallel::rank(), parallel::size());
-      memory_check(shared ? double(count_lines(*imu_shared))
-                          : double(count_lines(expand(*imu_each, mine.first))) * double(mine.size()));
-      const io::NavRecord init = io::parse_nav_record(*init_text, "--init");
-      io::check_plausible(init, "--init");
-      check_start_off_pole(init, *find_kernel_info(kernel), "--init");
-      inits.assign(mine.size(), init);
-      t0 = init.t;
-    } else {
-      std::vector<io::NavRecord> all = io::read_nav_file(*init_file, clock, init_format);
-      if (all.empty())
-        throw io::InputError(io::where(*init_file, 0, "no initial state in the file"));
-      for (std::size_t i = 0; i < all.size(); ++i) {
-        const std::string where = io::where(*init_file, 0, "vehicle " + std::to_string(i));
-        io::check_plausible(all[i], where);
-        check_start_off_pole(all[i], *find_kernel_info(kernel), where);
-      }
-      n_total = all.size();
-      t0 = all[0].t;
-      mine = parallel::owned(n_total, vehicle_block, parallel::rank(), parallel::size());
-      inits.assign(all.begin() + std::ptrdiff_t(mine.first), all.begin() + std::ptrdiff_t(mine.last));
-      if (shared)
-        memory_check(double(count_lines(*imu_shared)));
-      if (imu_shared)
-        for (const auto& r : all)
-          if (r.t != all[0].t)
-            throw io::InputError("--imu: a shared IMU file needs every initial state at the same time");
-    }
-    if (imu_each && init_file) {  // exact: every vehicle's file counted
-      double imu_samples = 0;
-      for (std::size_t i = 0; i < inits.size(); ++i)
-        imu_samples += double(count_lines(expand(*imu_each, mine.first + i)));
-      memory_check(imu_samples);
-    }
-    // One shared stream (its first interval starts at the first vehicle's time), read by every rank, or
-    // one stream per vehicle, read by the rank that owns it.
-    // With --first-sample history each stream's first record (at its t0) becomes its vehicles' previous
-    // sample, and the stream and its time tags start after it (io::split_history, as in mechanize).
-    auto add_stream = [&](const std::string& path, double t_init) {
-      read.t0 = t_init;
-      imu.push_back(io::read_imu_file(path, read));
-      if (!history) {
-        incs.push_back(io::to_increments(imu.back(), t_init));
-        return;
-      }
-      io::ImuWithHistory split = io::split_history(imu.back(), t_init, path);
-      imu.back().erase(imu.back().begin());
-      incs.push_back(std::move(split.samples));
-      previous.push_back(split.previous);
-    };
-    if (imu_shared) {
-      add_stream(*imu_shared, t0);
-    } else {
-      for (std::size_t i = 0; i < inits.size(); ++i)
-        add_stream(expand(*imu_each, mine.first + i), inits[i].t);
-    }
-    if (format == io::FileFormat::kf_gins)  // every output time is at or after its vehicle's initial one
-      for (const io::NavRecord& r : inits)
-        clock.to_gps(r.t, "--format kf-gins: an initial state");
-    order = opts.order == "epoch" ? batch::Order::epoch_major : batch::Order::vehicle_major;
-  });
+  if (!parse_agreed(*app, argc, argv, first))
+    return 0;
+  // Every input on every rank before any work; then the ranks agree.
+  PropagateInputs in;
+  agree([&] { in = read_inputs(opts, *app); });
   int rc = 0;
-  with_kernel(kernel, [&]<class K>() {
-    rc = propagate<K>(n_total, mine.first, inits, imu, incs, previous, shared, order, threads, block, out,
-                      out_file, every, timing, kernel, format, clock);
-  });
+  with_kernel(opts.kernel, [&]<class K>() { rc = propagate<K>(opts, in); });
   return rc;
 }
 
