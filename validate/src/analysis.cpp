@@ -91,19 +91,9 @@ double metric_value(const RunResult& r, Metric metric) {
 // 10 ε |ϕ| / T (rad/s) or 10 ε |Δv| / T (m/s²); a run of n updates accumulates at most ~10 ε n in attitude
 // (unit-quaternion products, ≈ 1e-16 rad per update measured at rest) and ~1e-14 n m/s in velocity.
 std::string to_string(Metric metric) {
-  switch (metric) {
-    case Metric::coning_drift:
-      return "coning_drift";
-    case Metric::att_update_drift:
-      return "att_update_drift";
-    case Metric::dv_drift:
-      return "dv_drift";
-    case Metric::att_max:
-      return "att_max";
-    case Metric::vel_max:
-      return "vel_max";
-  }
-  return "?";
+  static constexpr const char* kNames[] = {"coning_drift", "att_update_drift", "dv_drift", "att_max",
+                                           "vel_max"};
+  return kNames[int(metric)];
 }
 
 double error_floor(const RunResult& r, Metric metric) {

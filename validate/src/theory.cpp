@@ -40,19 +40,9 @@ std::optional<ConingTheory> coning_theory(const KernelInfo& k, double alpha, dou
 }
 
 std::string to_string(TheoryLimit limit) {
-  switch (limit) {
-    case TheoryLimit::none:
-      return "";
-    case TheoryLimit::no_closed_form:
-      return "no closed form";
-    case TheoryLimit::floor:
-      return "floor";
-    case TheoryLimit::alpha4_term:
-      return "alpha^4 term";
-    case TheoryLimit::higher_terms:
-      return "higher terms in WT";
-  }
-  return "?";
+  static constexpr const char* kText[] = {"", "no closed form", "floor", "alpha^4 term",
+                                          "higher terms in WT"};
+  return kText[int(limit)];
 }
 
 TheoryLimit coning_theory_limit(const KernelInfo& k, double alpha, double omega, double h,

@@ -18,6 +18,7 @@ inline constexpr double kOrderTolerance = 0.3;
 inline constexpr double kClosedFormTolerance = 0.05;
 
 /// What an order is fitted to: per-update drifts (coning, attitude update, Δv) or end-to-end largest errors.
+/// to_string indexes its text by this order.
 enum class Metric { coning_drift, att_update_drift, dv_drift, att_max, vel_max };
 /// The name in results.json and orders.csv: "coning_drift", "att_update_drift", "dv_drift", "att_max",
 /// "vel_max".

@@ -25,7 +25,8 @@ struct ConingTheory {
 /// polynomial/Taylor kernel's fit has no closed form here). omega [rad/s], alpha [rad], h [s].
 std::optional<ConingTheory> coning_theory(const KernelInfo& k, double alpha, double omega, double h);
 
-/// Why a closed form cannot be expected to hold at given values (none: it should).
+/// Why a closed form cannot be expected to hold at given values (none: it should). to_string indexes its
+/// text by this order.
 enum class TheoryLimit { none, no_closed_form, floor, alpha4_term, higher_terms };
 /// The text of results.json and the CSV files: "" (none), "no closed form", "floor", "alpha^4 term",
 /// "higher terms in WT".
