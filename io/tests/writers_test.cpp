@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 class WritersTest : public test::ScratchDir {
  protected:
-  const GpsClock clock_;  // the writers keep a reference to it
+  const GpsClock clock_{};  // the writers keep a reference to it
 };
 
 /// An epoch at time t, its latitude t · 1e-6 rad (so that a record's place in the file shows).
