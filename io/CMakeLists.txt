@@ -3,10 +3,11 @@
 add_library(strapbench_io STATIC src/text_table.cpp src/imu_file.cpp src/imu_stream.cpp src/nav_file.cpp src/atomic_file.cpp
                           src/large_buffer.cpp src/number_text.cpp src/npy.cpp src/file_format.cpp
                           src/record_checks.cpp src/write_rows.cpp
-                          src/gps_time.cpp)
+                          src/gps_time.cpp src/json.cpp)
 add_library(strapbench::io ALIAS strapbench_io)
 target_include_directories(strapbench_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(strapbench_io PUBLIC strapbench::kernels PRIVATE strapbench_options)
+# json.hpp: nlohmann::ordered_json in its interface (header-only).
+target_link_libraries(strapbench_io PUBLIC strapbench::kernels nlohmann_json::nlohmann_json PRIVATE strapbench_options)
 
 if(STRAPBENCH_BUILD_TESTS)
   add_subdirectory(tests)

@@ -1,4 +1,5 @@
 strapbench_add_test(NAME io_test SOURCES io_test.cpp LIBS strapbench::io LABELS unit)
+strapbench_add_test(NAME io_json_test SOURCES json_test.cpp LIBS strapbench::io LABELS unit)
 strapbench_add_test(NAME record_checks_test SOURCES record_checks_test.cpp LIBS strapbench::io LABELS unit)
 strapbench_add_test(NAME io_fast_test SOURCES text_errors_test.cpp round_trip_test.cpp npy_test.cpp gps_week_test.cpp
                     imu_stream_test.cpp
