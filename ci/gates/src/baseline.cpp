@@ -2,7 +2,6 @@
 #include "strapbench/gates/baseline.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -12,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/json.hpp"
 #include "strapbench/io/text_table.hpp"
 
 namespace strapbench::gates {
@@ -25,18 +25,6 @@ long line_of(const std::string& text, std::size_t byte) {
   for (std::size_t i = 0; i < byte && i < text.size(); ++i)
     line += text[i] == '\n';
   return line;
-}
-
-std::string json_string(const std::string& s) {
-  return nlohmann::json(s).dump();
-}
-
-std::string number(double v) {
-  if (!std::isfinite(v))
-    return "null";  // JSON has no NaN or Inf: null is "not finite" (a kernel that diverges on that case)
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
 }
 
 }  // namespace
@@ -103,16 +91,15 @@ Baseline read_baseline(const std::string& path, const std::string& gate) {
 }
 
 void write_baseline(const std::string& path, const Baseline& b) {
-  std::string out = "{\n  \"format\": " + json_string(kFormat) + ",\n  \"gate\": " + json_string(b.gate) +
-                    ",\n  \"made_by\": " + json_string(b.made_by) + ",\n  \"rows\": [\n";
-  for (std::size_t i = 0; i < b.rows.size(); ++i) {
-    const Row& r = b.rows[i];
-    out += "    {\"kernel\": " + json_string(r.kernel) + ", \"item\": " + json_string(r.item) +
-           ", \"metric\": " + json_string(r.metric) + ", \"value\": " + number(r.value) +
-           ", \"floor\": " + number(r.floor) + "}" + (i + 1 < b.rows.size() ? ",\n" : "\n");
-  }
-  out += "  ]\n}\n";
-  io::write_file_atomic(path, out);
+  io::Json rows = io::Json::array();
+  for (const Row& r : b.rows)  // a NaN value (the kernel diverged there) is written null, with its reason
+    rows.push_back({{"kernel", r.kernel},
+                    {"item", r.item},
+                    {"metric", r.metric},
+                    {"value", r.value},
+                    {"floor", r.floor}});
+  const io::Json j = {{"format", kFormat}, {"gate", b.gate}, {"made_by", b.made_by}, {"rows", rows}};
+  io::write_json(path, j, 2);  // one row a line: a diff shows what a commit changed
 }
 
 }  // namespace strapbench::gates

@@ -7,9 +7,8 @@
 #include <set>
 #include <tuple>
 
-#include <nlohmann/json.hpp>
-
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/json.hpp"
 
 namespace strapbench::gates {
 
@@ -151,22 +150,22 @@ void print_outcome(std::FILE* to, const std::string& gate, const Outcome& o, std
 }
 
 std::string outcome_json(const std::string& gate, const Outcome& o) {
-  using nlohmann::json;
+  using io::Json;
   auto row_json = [](const Row& r) {
-    return json{
+    return Json{
         {"kernel", r.kernel}, {"item", r.item}, {"metric", r.metric}, {"value", r.value}, {"floor", r.floor}};
   };
-  json moved = json::array();
+  Json moved = Json::array();
   for (const Moved& m : o.moved) {
-    json e{{"change", change_name(m.change)}};
+    Json e{{"change", change_name(m.change)}};
     if (m.change != Change::row_new)
       e["baseline"] = row_json(m.base);
-    if (m.change != Change::row_gone)
-      e["now"] = std::isfinite(m.now.value) ? row_json(m.now) : json{{"value", nullptr}};
-    e["ratio"] = std::isfinite(m.ratio) ? json(m.ratio) : json(nullptr);
+    if (m.change != Change::row_gone)  // a diverged row: only its value, null with the reason
+      e["now"] = std::isfinite(m.now.value) ? row_json(m.now) : Json{{"value", m.now.value}};
+    e["ratio"] = m.ratio;
     moved.push_back(e);
   }
-  const json j{{"gate", gate},
+  const Json j{{"gate", gate},
                {"status", o.exit_code() == 0 ? "pass" : "fail"},
                {"exit_code", o.exit_code()},
                {"relative_tolerance", o.relative},
@@ -178,7 +177,7 @@ std::string outcome_json(const std::string& gate, const Outcome& o) {
                {"kernels_gone", o.gone_kernels},
                {"kernels_new", o.new_kernels},
                {"moved", moved}};
-  return j.dump(1) + "\n";
+  return io::json_text(j, 2);
 }
 
 }  // namespace strapbench::gates

@@ -1,4 +1,5 @@
 strapbench_add_test(NAME gates_compare_test SOURCES compare_test.cpp LIBS strapbench_gates LABELS unit)
+target_compile_definitions(gates_compare_test PRIVATE STRAPBENCH_BASELINES_DIR="${PROJECT_SOURCE_DIR}/ci/baselines")
 strapbench_add_test(NAME gates_accuracy_selftest SOURCES accuracy_selftest.cpp LIBS strapbench_gates
                     LABELS validation SLOW)
 target_compile_definitions(gates_accuracy_selftest PRIVATE

@@ -3,8 +3,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
+#include <tuple>
 
 #include <unistd.h>
 
@@ -13,6 +15,7 @@
 #include "strapbench/gates/baseline.hpp"
 #include "strapbench/gates/compare.hpp"
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/json.hpp"
 
 namespace strapbench::gates {
 namespace {
@@ -130,6 +133,29 @@ TEST_F(GateBaselineFile, RoundTripIsExactToTheBit) {
   EXPECT_EQ(r.rows[0].floor, tiny);
   EXPECT_EQ(r.rows[1].value, 1e300);
   EXPECT_FALSE(fs::exists(path + ".tmp"));
+  std::ifstream f(path);
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"value\": null, \"value_null_reason\": \"non-finite (nan)\", \"floor\": 1}"),
+            std::string::npos)
+      << text;
+}
+
+TEST_F(GateBaselineFile, TheCommittedBaselinesRewrittenReadBackAsTheSameDoubles) {
+  // Written with %.17g, read, written again (shortest round-trip text) and read: every bit the same.
+  for (const std::string gate : {"accuracy", "work"}) {
+    const Baseline b = read_baseline(std::string(STRAPBENCH_BASELINES_DIR) + "/" + gate + ".json", gate);
+    ASSERT_GT(b.rows.size(), 10u);
+    const std::string path = (dir / (gate + ".json")).string();
+    write_baseline(path, b);
+    const Baseline r = read_baseline(path, gate);
+    ASSERT_EQ(r.rows.size(), b.rows.size());
+    for (std::size_t i = 0; i < r.rows.size(); ++i) {
+      const Row &x = b.rows[i], &y = r.rows[i];
+      EXPECT_EQ(std::tie(x.kernel, x.item, x.metric), std::tie(y.kernel, y.item, y.metric));
+      EXPECT_TRUE(std::isnan(x.value) ? std::isnan(y.value) : x.value == y.value) << gate << " row " << i;
+      EXPECT_EQ(x.floor, y.floor) << gate << " row " << i;
+    }
+  }
 }
 
 TEST_F(GateBaselineFile, ErrorsNameTheFileTheLineAndTheField) {
@@ -160,10 +186,22 @@ TEST_F(GateBaselineFile, ErrorsNameTheFileTheLineAndTheField) {
 TEST(GateOutcome, JsonCarriesStatusCountsAndRows) {
   const Baseline b = base_of({{"seed", "a", "m", 1.0, 0}});
   const Outcome o = compare(b, {{"seed", "a", "m", 2.0, 0}}, {"seed"}, {"seed"}, 1e-9);
-  const std::string j = outcome_json("accuracy", o);
-  EXPECT_NE(j.find("\"status\": \"fail\""), std::string::npos) << j;
-  EXPECT_NE(j.find("\"regressions\": 1"), std::string::npos) << j;
-  EXPECT_NE(j.find("\"ratio\": 2.0"), std::string::npos) << j;
+  const io::Json j = io::Json::parse(outcome_json("accuracy", o));
+  EXPECT_EQ(j["status"], "fail") << j;
+  EXPECT_EQ(j["regressions"], 1) << j;
+  EXPECT_EQ(j["moved"][0]["ratio"].get<double>(), 2.0) << j;
+  EXPECT_EQ(j["moved"][0]["now"]["value"].get<double>(), 2.0) << j;
+}
+
+TEST(GateOutcome, ADivergedRowIsNullWithItsReasonAndTheJsonParses) {
+  const Baseline b = base_of({{"seed", "a", "m", 1.0, 0}});
+  const Outcome o = compare(b, {{"seed", "a", "m", std::nan(""), 0}}, {"seed"}, {"seed"}, 1e-9);
+  const io::Json j = io::Json::parse(outcome_json("accuracy", o));
+  const io::Json& m = j["moved"][0];
+  EXPECT_TRUE(m["now"]["value"].is_null()) << j;
+  EXPECT_EQ(m["now"]["value_null_reason"], "non-finite (nan)") << j;
+  EXPECT_TRUE(m["ratio"].is_null()) << j;
+  EXPECT_EQ(m["ratio_null_reason"], "non-finite (nan)") << j;
 }
 
 }  // namespace
