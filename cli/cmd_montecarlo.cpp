@@ -15,6 +15,7 @@
 #include "memory.hpp"
 #include "options.hpp"
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/json.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/montecarlo/run.hpp"
 #include "strapbench/parallel/world.hpp"
@@ -165,9 +166,9 @@ int cmd_montecarlo(int argc, char** argv, int first) {
                  what.c_str());
     return 1;
   }
-  std::string json = montecarlo::result_json(opt, r);
-  json.insert(2, "  \"cpu\": \"" + cpu_name() + "\",\n");
-  io::write_file_atomic((fs::path(out) / "montecarlo.json").string(), json);
+  io::Json json = {{"cpu", cpu_name()}};  // first, then the result's members in their order
+  json.update(montecarlo::result_json(opt, r));
+  io::write_json((fs::path(out) / "montecarlo.json").string(), json, 2);
   io::write_file_atomic((fs::path(out) / "statistics.txt").string(), montecarlo::statistics_text(r));
   const std::string summary = montecarlo::summary_text(opt, r);
   io::write_file_atomic((fs::path(out) / "summary.txt").string(), summary);

@@ -247,11 +247,13 @@ int cmd_reference(int argc, char** argv, int first) {
                    imu_errors->c_str(), (unsigned long long)vehicle, e.c_str());
       return 1;
     }
-    extra.json = "\"imu_errors\": {\"file\": \"imu_corrupted" + std::string(io::extension(format)) +
-                 "\", \"seed\": " + std::to_string(seed) + ", \"vehicle\": " + std::to_string(vehicle) +
-                 ", \"model\": \"NOTES.md section 3, sensors/imu_error.hpp; Philox4x32-7 keyed (seed, "
-                 "sample, stream, vehicle)\"" +
-                 ", \"grade\": " + sensors::imu_grade_json(*grade, "  ") + "}";
+    extra.json["imu_errors"] = {
+        {"file", "imu_corrupted" + std::string(io::extension(format))},
+        {"seed", seed},
+        {"vehicle", vehicle},
+        {"model",
+         "NOTES.md section 3, sensors/imu_error.hpp; Philox4x32-7 keyed (seed, sample, stream, vehicle)"},
+        {"grade", sensors::imu_grade_json(*grade)}};
     reference::write_reference(out, motion, resolved, opt, data, &extra, format, gps_start);
   } else {
     reference::write_reference(out, motion, resolved, opt, data, nullptr, format, gps_start);

@@ -10,7 +10,7 @@ strapbench_add_test(NAME options_cli_test SOURCES options_test.cpp LABELS unit)
 target_compile_definitions(options_cli_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
 add_dependencies(options_cli_test strapbench)
 
-strapbench_add_test(NAME conventions_test SOURCES conventions_test.cpp LIBS strapbench::kernels LABELS unit)
+strapbench_add_test(NAME conventions_test SOURCES conventions_test.cpp LIBS strapbench::io strapbench::kernels LABELS unit)
 target_compile_definitions(conventions_test PRIVATE STRAPBENCH_EXE="$<TARGET_FILE:strapbench>")
 add_dependencies(conventions_test strapbench)
 

@@ -7,6 +7,7 @@
 
 #include "cli_fixture.hpp"
 #include "strapbench/earth/wgs84.hpp"
+#include "strapbench/io/json.hpp"
 
 namespace strapbench::cli_test {
 namespace {
@@ -143,6 +144,22 @@ TEST_F(Cli, CompareAKernelsOutputWithTheTruthAsTableAndJson) {
   const Result bad = run("compare " + path("nav.txt"));
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("give two files: NAV TRUTH"), std::string::npos);
+}
+
+// A truth value of 1e308: the velocity error's square overflows, so its RMS is +inf; compare.json stays
+// JSON, with null and the reason in place of the number (the table prints inf).
+TEST_F(Cli, CompareWithAnOverflowingErrorWritesNullWithItsReason) {
+  const std::string nav = write("n.txt", "0 30 10 100 1 0 0 0 0 0\n1 30 10 100 1 0 0 0 0 0\n");
+  const std::string truth = write("t.txt", "0 30 10 100 1e308 0 0 0 0 0\n1 30 10 100 1e308 0 0 0 0 0\n");
+  const Result c = run("compare " + nav + " " + truth + " --out " + path("big") + " --no-plot");
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("inf"), std::string::npos) << c.out;
+  const io::Json j = io::Json::parse(slurp(path("big/compare.json")));  // throws if it is not JSON
+  const io::Json& v_n = j["summary"]["vN_mps"];
+  EXPECT_EQ(v_n["max_abs"].get<double>(), 1e308) << v_n;
+  EXPECT_TRUE(v_n["rms"].is_null()) << v_n;
+  EXPECT_EQ(v_n["rms_null_reason"], "non-finite (inf)") << v_n;
+  EXPECT_EQ(std::fabs(j["series"]["vN_mps"][0].get<double>()), 1e308) << j["series"];
 }
 
 }  // namespace

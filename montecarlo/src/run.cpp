@@ -8,6 +8,7 @@
 #include "strapbench/errorstate/model.hpp"
 #include "strapbench/errorstate/nav_error.hpp"
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/json.hpp"
 #include "strapbench/io/nav_file.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 #include "strapbench/montecarlo/driver.hpp"
@@ -204,19 +205,6 @@ Result run_kernel(const Options& opt) {
   return r;
 }
 
-std::string num(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
-}
-template <std::size_t M>
-std::string arr(const std::array<double, M>& a) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < M; ++i)
-    s += (i ? ", " : "") + num(a[i]);
-  return s + "]";
-}
-
 }  // namespace
 
 double chi2_quantile(double p, double k) {
@@ -255,38 +243,45 @@ Result run(const Options& opt) {
   return r;
 }
 
-std::string result_json(const Options& opt, const Result& r) {
-  std::string j = "{\n";
-  j += "  \"tool\": \"strapbench " STRAPBENCH_VERSION " montecarlo\",\n";
-  j += "  \"motion\": \"" + opt.motion + "\",\n  \"motion_params\": \"" + opt.params + "\",\n";
-  j += "  \"rate_hz\": " + num(opt.rate) + ",\n  \"duration_s\": " + num(opt.duration) + ",\n";
-  j += "  \"kernel\": \"" + opt.kernel + "\",\n  \"vehicles\": " + std::to_string(opt.n) + ",\n";
-  j += "  \"seed\": " + std::to_string(opt.seed) + ",\n  \"threads\": " + std::to_string(opt.threads) + ",\n";
-  j += "  \"ranks\": " + std::to_string(r.ranks) +
-       ",\n  \"vehicle_block\": " + std::to_string(opt.vehicle_block) + ",\n";
-  j += "  \"grade\": " + sensors::imu_grade_json(opt.grade, "  ") + ",\n";
-  j += "  \"model\": \"errorstate/model.hpp: 42 states, Phi second order over 10-sample intervals\",\n";
-  j += "  \"components\": [";
-  for (int c = 0; c < 9; ++c)
-    j += std::string(c ? ", " : "") + "\"" + kComponents[c] + "\"";
-  j += "],\n  \"units\": [\"m\", \"m\", \"m\", \"m/s\", \"m/s\", \"m/s\", \"rad\", \"rad\", \"rad\"],\n";
-  j += "  \"test\": {\"checked\": [\"dr_N\", \"dr_E\", \"dv_N\", \"dv_E\", \"phi_N\", \"phi_E\", \"phi_D\"], "
-       "\"family_level\": 0.99, \"per_check_level\": " +
-       num(r.per_check_level) + ", \"ratio_lo\": " + num(r.ratio_lo) + ", \"ratio_hi\": " + num(r.ratio_hi) +
-       ", \"checks\": " + std::to_string(r.checks) + ", \"outside\": " + std::to_string(r.outside) +
-       ", \"first_outside_t\": " + num(r.first_outside_t) + ", \"first_outside_component\": \"" +
-       r.first_outside_component + "\"},\n";
-  j += "  \"engine_seconds\": " + num(r.engine_seconds) + ",\n  \"total_seconds\": " + num(r.total_seconds) +
-       ",\n";
-  j += "  \"vehicle_steps_per_s\": " + num(double(opt.n) * double(r.epochs) / r.engine_seconds) + ",\n";
-  j += "  \"epochs\": [\n";
-  for (std::size_t i = 0; i < r.t.size(); ++i) {
-    j += "    {\"t\": " + num(r.t[i]) + ", \"nonfinite\": " + std::to_string(r.nonfinite[i]) +
-         ", \"mean\": " + arr(r.mean[i]) + ", \"sigma_mc\": " + arr(r.sigma_mc[i]) +
-         ", \"sigma_p\": " + arr(r.sigma_p[i]) + ", \"cov_mc\": " + arr(r.cov_mc[i]) + "}";
-    j += i + 1 < r.t.size() ? ",\n" : "\n";
-  }
-  return j + "  ]\n}\n";
+io::Json result_json(const Options& opt, const Result& r) {
+  using io::Json;
+  Json j = {{"tool", "strapbench " STRAPBENCH_VERSION " montecarlo"},
+            {"motion", opt.motion},
+            {"motion_params", opt.params},
+            {"rate_hz", opt.rate},
+            {"duration_s", opt.duration},
+            {"kernel", opt.kernel},
+            {"vehicles", opt.n},
+            {"seed", opt.seed},
+            {"threads", opt.threads},
+            {"ranks", r.ranks},
+            {"vehicle_block", opt.vehicle_block},
+            {"grade", sensors::imu_grade_json(opt.grade)},
+            {"model", "errorstate/model.hpp: 42 states, Phi second order over 10-sample intervals"},
+            {"components", kComponents},
+            {"units", {"m", "m", "m", "m/s", "m/s", "m/s", "rad", "rad", "rad"}}};
+  j["test"] = {{"checked", {"dr_N", "dr_E", "dv_N", "dv_E", "phi_N", "phi_E", "phi_D"}},
+               {"family_level", 0.99},
+               {"per_check_level", r.per_check_level},
+               {"ratio_lo", r.ratio_lo},
+               {"ratio_hi", r.ratio_hi},
+               {"checks", r.checks},
+               {"outside", r.outside},
+               {"first_outside_t", r.first_outside_t},
+               {"first_outside_component", r.first_outside_component}};
+  j["engine_seconds"] = r.engine_seconds;
+  j["total_seconds"] = r.total_seconds;
+  j["vehicle_steps_per_s"] = double(opt.n) * double(r.epochs) / r.engine_seconds;
+  Json epochs = Json::array();
+  for (std::size_t i = 0; i < r.t.size(); ++i)
+    epochs.push_back({{"t", r.t[i]},
+                      {"nonfinite", r.nonfinite[i]},
+                      {"mean", r.mean[i]},
+                      {"sigma_mc", r.sigma_mc[i]},
+                      {"sigma_p", r.sigma_p[i]},
+                      {"cov_mc", r.cov_mc[i]}});
+  j["epochs"] = std::move(epochs);
+  return j;
 }
 
 std::string statistics_text(const Result& r) {

@@ -1,6 +1,5 @@
 #include "strapbench/sensors/grades.hpp"
 
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -167,24 +166,11 @@ ImuGrade load_imu_grade(const std::string& name_or_file, const std::string& what
   return g;
 }
 
-std::string imu_grade_json(const ImuGrade& g, const std::string& indent) {
-  const auto quoted = [](const std::string& s) {
-    std::string out = "\"";
-    for (const char c : s) {
-      if (c == '"' || c == '\\')
-        out += '\\';
-      out += c;
-    }
-    return out + "\"";
-  };
-  std::string j = "{\n" + indent + "  \"name\": " + quoted(g.name) + ",\n" + indent +
-                  "  \"device_class\": " + quoted(g.device_class);
-  for (const auto& f : spec_fields()) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.17g", g.spec.*f.member);
-    j += ",\n" + indent + "  " + quoted(f.name) + ": " + buf;
-  }
-  return j + "\n" + indent + "}";
+io::Json imu_grade_json(const ImuGrade& g) {
+  io::Json j = {{"name", g.name}, {"device_class", g.device_class}};
+  for (const auto& f : spec_fields())
+    j[f.name] = g.spec.*f.member;
+  return j;
 }
 
 }  // namespace strapbench::sensors

@@ -46,6 +46,19 @@ TEST(ImuGrades, FourGradesOrderedFromConsumerToNavigation) {
   }
 }
 
+TEST(ImuGrades, JsonHasNameClassAndEveryFieldAndEscapesTheName) {
+  ImuGrade g = *find_imu_grade("tactical");
+  g.name = "my \"grade\"\\file\x01.txt";
+  g.spec.gyro_bias_deg_h = 0.1 + 0.2;
+  const io::Json j = io::Json::parse(io::json_text(imu_grade_json(g)));
+  EXPECT_EQ(j["name"].get<std::string>(), g.name);
+  EXPECT_EQ(j["device_class"].get<std::string>(), g.device_class);
+  EXPECT_EQ(j.size(), 2 + spec_fields().size());
+  for (const SpecField& f : spec_fields())
+    EXPECT_EQ(j[f.name].get<double>(), g.spec.*f.member) << f.name;
+  EXPECT_EQ(j.begin().key(), "name");
+}
+
 // A constant bias adds b·Δt, a scale factor M·Δθ: vehicle by vehicle, against the drawn constants, the model
 // evaluated in long double. Each component is rounded once (ImuError's corrupt_sample): within ½ ulp of the
 // model, plus the roundings of the error terms before it (~1e-3 ulp here).

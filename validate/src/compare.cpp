@@ -7,6 +7,7 @@
 #include "strapbench/convert/attitude.hpp"
 #include "strapbench/earth/wgs84.hpp"
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/json.hpp"
 #include "strapbench/lane/quat.hpp"
 
 namespace strapbench::validate {
@@ -157,38 +158,34 @@ std::string format_table(const Comparison& c) {
 }
 
 std::string format_json(const Comparison& c, const std::string& nav_name, const std::string& truth_name) {
-  const auto num = [](double x) {
-    char b[40];
-    std::snprintf(b, sizeof b, "%.17g", x);
-    return std::string(b);
-  };
-  const auto quoted = [](const std::string& x) {
-    std::string o = "\"";
-    for (char ch : x)
-      o += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
-    return o + "\"";
-  };
-  std::string j = "{\n  \"nav\": " + quoted(nav_name) + ",\n  \"truth\": " + quoted(truth_name) + ",\n";
-  j += "  \"matching\": \"exact time (1e-9 s) or linear / slerp interpolation of the truth\",\n";
-  j += "  \"epochs\": {\"compared\": " + std::to_string(c.epochs.size()) +
-       ", \"exact\": " + std::to_string(c.exact) + ", \"interpolated\": " + std::to_string(c.interpolated) +
-       ", \"outside\": " + std::to_string(c.outside) + "},\n  \"summary\": {";
-  for (int i = 0; i < kCompareFields; ++i)
-    j += std::string(i ? ",\n" : "\n") + "    " + quoted(kCompareNames[std::size_t(i)]) +
-         ": {\"max_abs\": " + num(c.summary.max_abs[std::size_t(i)]) +
-         ", \"rms\": " + num(c.summary.rms[std::size_t(i)]) +
-         ", \"final\": " + num(c.summary.final[std::size_t(i)]) + "}";
-  j += "\n  },\n  \"series\": {\n    \"t\": [";
-  for (std::size_t k = 0; k < c.epochs.size(); ++k)
-    j += (k ? ", " : "") + num(c.epochs[k].t);
-  j += "]";
+  using io::Json;
+  Json summary = Json::object(), series = Json::object();
   for (int i = 0; i < kCompareFields; ++i) {
-    j += ",\n    " + quoted(kCompareNames[std::size_t(i)]) + ": [";
-    for (std::size_t k = 0; k < c.epochs.size(); ++k)
-      j += (k ? ", " : "") + num(field(c.epochs[k], i));
-    j += "]";
+    const std::size_t f = std::size_t(i);
+    summary[kCompareNames[f]] = {
+        {"max_abs", c.summary.max_abs[f]}, {"rms", c.summary.rms[f]}, {"final", c.summary.final[f]}};
   }
-  return j + "\n  }\n}\n";
+  Json t = Json::array();
+  for (const auto& e : c.epochs)
+    t.push_back(e.t);
+  series["t"] = std::move(t);
+  for (int i = 0; i < kCompareFields; ++i) {
+    Json v = Json::array();
+    for (const auto& e : c.epochs)
+      v.push_back(field(e, i));
+    series[kCompareNames[std::size_t(i)]] = std::move(v);
+  }
+  const Json j = {{"nav", nav_name},
+                  {"truth", truth_name},
+                  {"matching", "exact time (1e-9 s) or linear / slerp interpolation of the truth"},
+                  {"epochs",
+                   {{"compared", c.epochs.size()},
+                    {"exact", c.exact},
+                    {"interpolated", c.interpolated},
+                    {"outside", c.outside}}},
+                  {"summary", summary},
+                  {"series", series}};
+  return io::json_text(j, 2);
 }
 
 }  // namespace strapbench::validate

@@ -1,4 +1,5 @@
-// results.json and the CSV tables: every number of the matrix and its analysis, at 17 significant digits.
+// results.json and cost.json (io::json_text: numbers that read back to the same double, non-finite ones null
+// with their reason) and the CSV tables (17 significant digits): every number of the matrix and its analysis.
 // GCC 12 warns -Wrestrict inside std::string concatenation at -O2 (a false positive: GCC PR 105329); the
 // pragma comes first so that it covers <string>, where the warning is reported.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <string>
 
+#include "strapbench/io/json.hpp"
 #include "strapbench/validate/kernel_table.hpp"
 #include "strapbench/validate/report_files.hpp"
 
@@ -17,167 +19,190 @@ namespace {
 
 constexpr double kArcsecPerRad = 180.0 * 3600.0 / M_PI;
 
-std::string num(double x) {
+std::string num(double x) {  // a CSV number: 17 significant digits ("null" when not finite)
   if (!std::isfinite(x))
-    return "null";  // JSON has no NaN or Inf; the tests require every number finite
+    return "null";
   char b[32];
   std::snprintf(b, sizeof b, "%.17g", x);
   return b;
 }
 
-std::string str(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\')
-      o += '\\', o += c;
-    else if (static_cast<unsigned char>(c) < 0x20)
-      o += ' ';
-    else
-      o += c;
+/// A CSV text field (the notes hold commas): quoted and escaped as a JSON string.
+std::string quoted(const std::string& s) {
+  std::string t = io::json_text(io::Json(s));
+  t.pop_back();  // its newline
+  return t;
+}
+
+io::Json stats(const ErrorStats& s, double scale = 1.0) {
+  return {{"max", s.max * scale}, {"rms", s.rms * scale}, {"final", s.final * scale}};
+}
+
+io::Json fit_json(const OrderFit& f) {
+  return {{"order", f.order},
+          {"log_coef", f.log_coef},
+          {"points", f.points},
+          {"floor_reached", f.floor_reached},
+          {"ok", f.ok}};
+}
+
+/// The members a closed-form row (coning or sculling) starts with.
+io::Json form_head(int kernel, int case_index, double imu_rate) {
+  return {{"kernel", kernel}, {"case", case_index}, {"imu_rate", imu_rate}};
+}
+
+/// ... and those it ends with.
+void form_tail(io::Json& j, const std::string& limit, bool flagged, const std::string& note) {
+  j["limit"] = limit;
+  j["flagged"] = flagged;
+  j["note"] = note;
+}
+
+io::Json kernel_json(int index) {
+  const KernelEntry& e = kernel_table()[std::size_t(index)];
+  return {{"index", index},
+          {"name", e.info->name},
+          {"samples", e.info->samples},
+          {"coning_order", e.info->coning_order},
+          {"sculling_order", e.info->sculling_order},
+          {"rotation_exact", e.rotation_exact},
+          {"flops_per_update", e.census.flops},
+          {"transcendentals_per_update", e.census.transcendentals},
+          {"description", e.info->description},
+          {"source", e.info->source}};
+}
+
+io::Json case_json(const MotionCase& mc) {
+  return {{"id", mc.id},
+          {"motion", mc.motion},
+          {"params", mc.params},
+          {"what", mc.what},
+          {"duration", mc.duration},
+          {"t0", mc.t0},
+          {"algorithm", mc.algorithm},
+          {"coning", mc.coning},
+          {"sculling", mc.sculling}};
+}
+
+io::Json algorithm_json(const AlgorithmErrors& g) {
+  return {{"has_coning", g.has_coning},
+          {"coning_drift_radps", g.coning_drift_radps},
+          {"coning_rms_rad", g.coning_rms_rad},
+          {"att_update_drift_radps", g.att_update_drift_radps},
+          {"att_update_rms_rad", g.att_update_rms_rad},
+          {"dv_drift_mps2", g.dv_drift_mps2},
+          {"dv_drift_down_mps2", g.dv_drift_down_mps2},
+          {"dv_rms_mps", g.dv_rms_mps},
+          {"phi_mean_rad", g.phi_mean_rad},
+          {"dv_mean_mps", g.dv_mean_mps},
+          {"first_att_rad", g.first_att_rad},
+          {"first_dv_mps", g.first_dv_mps},
+          {"updates", g.updates}};
+}
+
+io::Json run_json(const RunResult& r) {
+  const NavMetrics& n = r.nav;
+  io::Json j = {{"kernel", r.kernel},
+                {"case", r.case_index},
+                {"imu_rate", r.imu_rate},
+                {"nav_rate", r.nav_rate},
+                {"imu_view", r.imu_view},
+                {"nav_view", r.nav_view},
+                {"updates", n.updates},
+                {"finite", n.finite},
+                {"flops_per_second", r.flops_per_second},
+                {"att_rad", stats(n.att_rad)},
+                {"att_arcsec", stats(n.att_rad, kArcsecPerRad)},
+                {"heading_rad", stats(n.heading_rad)},
+                {"vel_mps", stats(n.vel_mps)},
+                {"horiz_m", stats(n.horiz_m)},
+                {"vert_m", stats(n.vert_m)},
+                {"drift",
+                 {{"att_deg_h", n.att_drift_deg_h},
+                  {"heading_deg_h", n.heading_drift_deg_h},
+                  {"vel_mps_h", n.vel_drift_mps_h},
+                  {"horiz_m_h", n.horiz_drift_m_h}}}};
+  if (r.has_algorithm)
+    j["algorithm"] = algorithm_json(r.algorithm);
+  if (!n.series.empty()) {
+    io::Json series = io::Json::array();
+    for (const SeriesPoint& p : n.series)
+      series.push_back({p.t, p.att_rad, p.vel_mps, p.pos_m});
+    j["series"] = std::move(series);
   }
-  return o + "\"";
-}
-
-std::string boolean(bool b) {
-  return b ? "true" : "false";
-}
-
-std::string stats(const ErrorStats& s, double scale = 1.0) {
-  return "{\"max\": " + num(s.max * scale) + ", \"rms\": " + num(s.rms * scale) +
-         ", \"final\": " + num(s.final * scale) + "}";
-}
-
-std::string fit_json(const OrderFit& f) {
-  return "{\"order\": " + num(f.order) + ", \"log_coef\": " + num(f.log_coef) +
-         ", \"points\": " + std::to_string(f.points) + ", \"floor_reached\": " + boolean(f.floor_reached) +
-         ", \"ok\": " + boolean(f.ok) + "}";
+  return j;
 }
 
 }  // namespace
 
 std::string results_json(const MatrixResults& m, const Analysis& a, const std::string& build) {
-  const auto& table = kernel_table();
-  std::string o = "{\n\"format\": \"strapbench-report-1\",\n\"preset\": " + str(m.spec.preset) +
-                  ",\n\"build\": " + str(build) + ",\n";
-  auto list = [](const std::vector<double>& v) {
-    std::string s = "[";
-    for (std::size_t i = 0; i < v.size(); ++i)
-      s += (i ? ", " : "") + num(v[i]);
-    return s + "]";
-  };
-  o += "\"rates\": " + list(m.spec.rates) + ",\n\"nav_rates\": " + list(m.spec.nav_rates) + ",\n";
-  o += "\"kernels\": [\n";
-  for (std::size_t i = 0; i < m.kernels.size(); ++i) {
-    const KernelEntry& e = table[m.kernels[i]];
-    o += "  {\"index\": " + std::to_string(m.kernels[i]) + ", \"name\": " + str(std::string(e.info->name)) +
-         ", \"samples\": " + std::to_string(e.info->samples) +
-         ", \"coning_order\": " + std::to_string(e.info->coning_order) +
-         ", \"sculling_order\": " + std::to_string(e.info->sculling_order) +
-         ", \"rotation_exact\": " + boolean(e.rotation_exact) +
-         ", \"flops_per_update\": " + std::to_string(e.census.flops) +
-         ", \"transcendentals_per_update\": " + std::to_string(e.census.transcendentals) +
-         ", \"description\": " + str(std::string(e.info->description)) +
-         ", \"source\": " + str(std::string(e.info->source)) + "}" +
-         (i + 1 < m.kernels.size() ? ",\n" : "\n");
+  using io::Json;
+  Json kernels = Json::array(), cases = Json::array(), runs = Json::array(), orders = Json::array();
+  for (const int k : m.kernels)
+    kernels.push_back(kernel_json(k));
+  for (const MotionCase& mc : m.spec.cases)
+    cases.push_back(case_json(mc));
+  for (const RunResult& r : m.runs)
+    runs.push_back(run_json(r));
+  for (const OrderRow& r : a.orders)
+    orders.push_back({{"kernel", r.kernel},
+                      {"case", r.case_index},
+                      {"metric", r.metric},
+                      {"declared", r.declared},
+                      {"fit", fit_json(r.fit)},
+                      {"flagged", r.flagged},
+                      {"note", r.note}});
+  Json closed = Json::array(), sculling = Json::array(), pareto = Json::array(), recs = Json::array();
+  for (const ClosedFormRow& r : a.closed_forms) {
+    Json j = form_head(r.kernel, r.case_index, r.imu_rate);
+    j.update(Json{{"alpha_rad", r.alpha_rad},
+                  {"omega_radps", r.omega_radps},
+                  {"omega_T", r.omega_T},
+                  {"form", r.form},
+                  {"theory_radps", r.theory_radps},
+                  {"measured_radps", r.measured_radps},
+                  {"ratio", r.ratio}});
+    form_tail(j, r.limit, r.flagged, r.note);
+    closed.push_back(std::move(j));
   }
-  o += "],\n\"cases\": [\n";
-  for (std::size_t c = 0; c < m.spec.cases.size(); ++c) {
-    const MotionCase& mc = m.spec.cases[c];
-    o += "  {\"id\": " + str(mc.id) + ", \"motion\": " + str(mc.motion) + ", \"params\": " + str(mc.params) +
-         ", \"what\": " + str(mc.what) + ", \"duration\": " + num(mc.duration) + ", \"t0\": " + num(mc.t0) +
-         ", \"algorithm\": " + boolean(mc.algorithm) + ", \"coning\": " + boolean(mc.coning) +
-         ", \"sculling\": " + boolean(mc.sculling) + "}" + (c + 1 < m.spec.cases.size() ? ",\n" : "\n");
+  for (const ScullingFormRow& r : a.sculling_forms) {
+    Json j = form_head(r.kernel, r.case_index, r.imu_rate);
+    j.update(Json{{"theta0_rad", r.theta0_rad},
+                  {"accel_mps2", r.accel_mps2},
+                  {"gamma_mps2", r.gamma_mps2},
+                  {"omega_radps", r.omega_radps},
+                  {"omega_T", r.omega_T},
+                  {"form", r.form},
+                  {"theory_mps2", r.theory_mps2},
+                  {"measured_mps2", r.measured_mps2},
+                  {"ratio", r.ratio},
+                  {"next_rel", r.next_rel}});
+    form_tail(j, r.limit, r.flagged, r.note);
+    sculling.push_back(std::move(j));
   }
-  o += "],\n\"runs\": [\n";
-  for (std::size_t i = 0; i < m.runs.size(); ++i) {
-    const RunResult& r = m.runs[i];
-    const NavMetrics& n = r.nav;
-    o += "  {\"kernel\": " + std::to_string(r.kernel) + ", \"case\": " + std::to_string(r.case_index) +
-         ", \"imu_rate\": " + num(r.imu_rate) + ", \"nav_rate\": " + num(r.nav_rate) +
-         ", \"imu_view\": " + boolean(r.imu_view) + ", \"nav_view\": " + boolean(r.nav_view) +
-         ", \"updates\": " + std::to_string(n.updates) + ", \"finite\": " + boolean(n.finite) +
-         ", \"flops_per_second\": " + num(r.flops_per_second) + ",\n   \"att_rad\": " + stats(n.att_rad) +
-         ", \"att_arcsec\": " + stats(n.att_rad, kArcsecPerRad) +
-         ", \"heading_rad\": " + stats(n.heading_rad) + ",\n   \"vel_mps\": " + stats(n.vel_mps) +
-         ", \"horiz_m\": " + stats(n.horiz_m) + ", \"vert_m\": " + stats(n.vert_m) +
-         ",\n   \"drift\": {\"att_deg_h\": " + num(n.att_drift_deg_h) +
-         ", \"heading_deg_h\": " + num(n.heading_drift_deg_h) + ", \"vel_mps_h\": " + num(n.vel_drift_mps_h) +
-         ", \"horiz_m_h\": " + num(n.horiz_drift_m_h) + "}";
-    if (r.has_algorithm) {
-      const AlgorithmErrors& g = r.algorithm;
-      o += ",\n   \"algorithm\": {\"has_coning\": " + boolean(g.has_coning) +
-           ", \"coning_drift_radps\": " + num(g.coning_drift_radps) +
-           ", \"coning_rms_rad\": " + num(g.coning_rms_rad) +
-           ", \"att_update_drift_radps\": " + num(g.att_update_drift_radps) +
-           ", \"att_update_rms_rad\": " + num(g.att_update_rms_rad) +
-           ", \"dv_drift_mps2\": " + num(g.dv_drift_mps2) +
-           ", \"dv_drift_down_mps2\": " + num(g.dv_drift_down_mps2) +
-           ", \"dv_rms_mps\": " + num(g.dv_rms_mps) + ", \"phi_mean_rad\": " + num(g.phi_mean_rad) +
-           ", \"dv_mean_mps\": " + num(g.dv_mean_mps) + ", \"first_att_rad\": " + num(g.first_att_rad) +
-           ", \"first_dv_mps\": " + num(g.first_dv_mps) + ", \"updates\": " + std::to_string(g.updates) + "}";
-    }
-    if (!n.series.empty()) {
-      o += ",\n   \"series\": [";
-      for (std::size_t j = 0; j < n.series.size(); ++j) {
-        const SeriesPoint& p = n.series[j];
-        o += (j ? ", [" : "[") + num(p.t) + ", " + num(p.att_rad) + ", " + num(p.vel_mps) + ", " +
-             num(p.pos_m) + "]";
-      }
-      o += "]";
-    }
-    o += std::string("}") + (i + 1 < m.runs.size() ? ",\n" : "\n");
-  }
-  o += "],\n\"orders\": [\n";
-  for (std::size_t i = 0; i < a.orders.size(); ++i) {
-    const OrderRow& r = a.orders[i];
-    o += "  {\"kernel\": " + std::to_string(r.kernel) + ", \"case\": " + std::to_string(r.case_index) +
-         ", \"metric\": " + str(r.metric) + ", \"declared\": " + std::to_string(r.declared) +
-         ", \"fit\": " + fit_json(r.fit) + ", \"flagged\": " + boolean(r.flagged) +
-         ", \"note\": " + str(r.note) + "}" + (i + 1 < a.orders.size() ? ",\n" : "\n");
-  }
-  o += "],\n\"closed_forms\": [\n";
-  for (std::size_t i = 0; i < a.closed_forms.size(); ++i) {
-    const ClosedFormRow& r = a.closed_forms[i];
-    o += "  {\"kernel\": " + std::to_string(r.kernel) + ", \"case\": " + std::to_string(r.case_index) +
-         ", \"imu_rate\": " + num(r.imu_rate) + ", \"alpha_rad\": " + num(r.alpha_rad) +
-         ", \"omega_radps\": " + num(r.omega_radps) + ", \"omega_T\": " + num(r.omega_T) +
-         ", \"form\": " + str(r.form) + ", \"theory_radps\": " + num(r.theory_radps) +
-         ", \"measured_radps\": " + num(r.measured_radps) + ", \"ratio\": " + num(r.ratio) +
-         ", \"limit\": " + str(r.limit) + ", \"flagged\": " + boolean(r.flagged) +
-         ", \"note\": " + str(r.note) + "}" + (i + 1 < a.closed_forms.size() ? ",\n" : "\n");
-  }
-  o += "],\n\"sculling_forms\": [\n";
-  for (std::size_t i = 0; i < a.sculling_forms.size(); ++i) {
-    const ScullingFormRow& r = a.sculling_forms[i];
-    o += "  {\"kernel\": " + std::to_string(r.kernel) + ", \"case\": " + std::to_string(r.case_index) +
-         ", \"imu_rate\": " + num(r.imu_rate) + ", \"theta0_rad\": " + num(r.theta0_rad) +
-         ", \"accel_mps2\": " + num(r.accel_mps2) + ", \"gamma_mps2\": " + num(r.gamma_mps2) +
-         ", \"omega_radps\": " + num(r.omega_radps) + ", \"omega_T\": " + num(r.omega_T) +
-         ", \"form\": " + str(r.form) + ", \"theory_mps2\": " + num(r.theory_mps2) +
-         ", \"measured_mps2\": " + num(r.measured_mps2) + ", \"ratio\": " + num(r.ratio) +
-         ", \"next_rel\": " + num(r.next_rel) + ", \"limit\": " + str(r.limit) +
-         ", \"flagged\": " + boolean(r.flagged) + ", \"note\": " + str(r.note) + "}" +
-         (i + 1 < a.sculling_forms.size() ? ",\n" : "\n");
-  }
-  auto ints = [](const std::vector<int>& v) {
-    std::string s = "[";
-    for (std::size_t i = 0; i < v.size(); ++i)
-      s += (i ? ", " : "") + std::to_string(v[i]);
-    return s + "]";
-  };
-  o += "],\n\"pareto\": [\n";
   for (std::size_t c = 0; c < a.pareto_att.size(); ++c)
-    o += "  {\"case\": " + std::to_string(c) + ", \"att\": " + ints(a.pareto_att[c]) +
-         ", \"vel\": " + ints(a.pareto_vel[c]) + "}" + (c + 1 < a.pareto_att.size() ? ",\n" : "\n");
-  o += "],\n\"recommendations\": [\n";
-  for (std::size_t i = 0; i < a.recommendations.size(); ++i) {
-    const Recommendation& r = a.recommendations[i];
-    o += "  {\"case\": " + std::to_string(r.case_index) + ", \"need\": " + str(r.need) +
-         ", \"att_rad\": " + num(r.att_rad) + ", \"vel_mps\": " + num(r.vel_mps) +
-         ", \"run\": " + std::to_string(r.run) + "}" + (i + 1 < a.recommendations.size() ? ",\n" : "\n");
-  }
-  o += "],\n\"unexplained\": " + std::to_string(a.unexplained) + "\n}\n";
-  return o;
+    pareto.push_back({{"case", c}, {"att", a.pareto_att[c]}, {"vel", a.pareto_vel[c]}});
+  for (const Recommendation& r : a.recommendations)
+    recs.push_back({{"case", r.case_index},
+                    {"need", r.need},
+                    {"att_rad", r.att_rad},
+                    {"vel_mps", r.vel_mps},
+                    {"run", r.run}});
+  const Json j = {{"format", "strapbench-report-1"},
+                  {"preset", m.spec.preset},
+                  {"build", build},
+                  {"rates", m.spec.rates},
+                  {"nav_rates", m.spec.nav_rates},
+                  {"kernels", kernels},
+                  {"cases", cases},
+                  {"runs", runs},
+                  {"orders", orders},
+                  {"closed_forms", closed},
+                  {"sculling_forms", sculling},
+                  {"pareto", pareto},
+                  {"recommendations", recs},
+                  {"unexplained", a.unexplained}};
+  return io::json_text(j, 2);
 }
 
 std::string runs_csv(const MatrixResults& m) {
@@ -215,7 +240,7 @@ std::string orders_csv(const MatrixResults& m, const Analysis& a) {
     o += std::string(table[r.kernel].info->name) + "," + m.spec.cases[r.case_index].id + "," + r.metric +
          "," + (r.declared >= 0 ? std::to_string(r.declared) : "") + "," +
          (r.fit.points >= 2 ? num(r.fit.order) : "") + "," + std::to_string(r.fit.points) + "," +
-         (r.fit.floor_reached ? "1" : "0") + "," + (r.flagged ? "1" : "0") + "," + str(r.note) + "\n";
+         (r.fit.floor_reached ? "1" : "0") + "," + (r.flagged ? "1" : "0") + "," + quoted(r.note) + "\n";
   return o;
 }
 
@@ -227,8 +252,8 @@ std::string closed_forms_csv(const MatrixResults& m, const Analysis& a) {
   for (const ClosedFormRow& r : a.closed_forms)
     o += std::string(table[r.kernel].info->name) + "," + m.spec.cases[r.case_index].id + "," +
          num(r.imu_rate) + "," + num(r.alpha_rad) + "," + num(r.omega_radps) + "," + num(r.omega_T) + "," +
-         str(r.form) + "," + num(r.theory_radps) + "," + num(r.measured_radps) + "," + num(r.ratio) + "," +
-         str(r.limit) + "," + (r.flagged ? "1" : "0") + "," + str(r.note) + "\n";
+         quoted(r.form) + "," + num(r.theory_radps) + "," + num(r.measured_radps) + "," + num(r.ratio) + "," +
+         quoted(r.limit) + "," + (r.flagged ? "1" : "0") + "," + quoted(r.note) + "\n";
   return o;
 }
 
@@ -240,41 +265,43 @@ std::string sculling_forms_csv(const MatrixResults& m, const Analysis& a) {
   for (const ScullingFormRow& r : a.sculling_forms)
     o += std::string(table[r.kernel].info->name) + "," + m.spec.cases[r.case_index].id + "," +
          num(r.imu_rate) + "," + num(r.theta0_rad) + "," + num(r.accel_mps2) + "," + num(r.gamma_mps2) + "," +
-         num(r.omega_radps) + "," + num(r.omega_T) + "," + str(r.form) + "," + num(r.theory_mps2) + "," +
-         num(r.measured_mps2) + "," + num(r.ratio) + "," + num(r.next_rel) + "," + str(r.limit) + "," +
-         (r.flagged ? "1" : "0") + "," + str(r.note) + "\n";
+         num(r.omega_radps) + "," + num(r.omega_T) + "," + quoted(r.form) + "," + num(r.theory_mps2) + "," +
+         num(r.measured_mps2) + "," + num(r.ratio) + "," + num(r.next_rel) + "," + quoted(r.limit) + "," +
+         (r.flagged ? "1" : "0") + "," + quoted(r.note) + "\n";
   return o;
 }
 
 std::string cost_json(const MatrixResults& m, const Timing& t) {
+  using io::Json;
   const auto& table = kernel_table();
   auto at = [](const std::vector<double>& v, int k) { return k < int(v.size()) ? v[k] : 0.0; };
-  std::string o = "{\n\"note\": \"timings: machine- and load-dependent, not deterministic\",\n\"machine\": " +
-                  str(t.machine) + ",\n\"in_process\": " + str(t.how) +
-                  ",\n\"matrix_seconds\": " + num(t.matrix_seconds) +
-                  ",\n\"reference_seconds\": " + num(t.reference_seconds);
+  Json j = {{"note", "timings: machine- and load-dependent, not deterministic"},
+            {"machine", t.machine},
+            {"in_process", t.how},
+            {"matrix_seconds", t.matrix_seconds},
+            {"reference_seconds", t.reference_seconds}};
   if (t.have_bench_json)
-    o +=
-        ",\n\"bench_json\": {\"file\": " + str(t.bench.path) + ", \"machine\": " + str(t.bench.machine) + "}";
-  o += ",\n\"kernels\": [\n";
-  for (std::size_t i = 0; i < m.kernels.size(); ++i) {
-    const int k = m.kernels[i];
+    j["bench_json"] = {{"file", t.bench.path}, {"machine", t.bench.machine}};
+  Json kernels = Json::array();
+  for (const int k : m.kernels) {
     const double ns = at(t.scalar_ns_per_update, k), nb = at(t.batch_ns_per_update, k);
-    o += "  {\"name\": " + str(std::string(table[k].info->name)) + ", \"scalar_ns_per_update\": " + num(ns) +
-         ", \"scalar_ns_per_sample\": " + num(ns / table[k].info->samples) +
-         ", \"batch_ns_per_update\": " + num(nb) +
-         ", \"flops_per_update\": " + std::to_string(table[k].census.flops);
+    Json e = {{"name", table[k].info->name},
+              {"scalar_ns_per_update", ns},
+              {"scalar_ns_per_sample", ns / table[k].info->samples},
+              {"batch_ns_per_update", nb},
+              {"flops_per_update", table[k].census.flops}};
     if (t.have_bench_json) {
       const BenchTime& s = t.bench.scalar[k];
       const BenchTime& b = t.bench.batch[k];
-      o += ", \"bench_json\": {\"scalar_ns_per_update\": " + num(s.ns_per_vstep) +
-           ", \"scalar_benchmark\": " + str(s.benchmark) +
-           ", \"batch_ns_per_update\": " + num(b.ns_per_vstep) +
-           ", \"batch_benchmark\": " + str(b.benchmark) + "}";
+      e["bench_json"] = {{"scalar_ns_per_update", s.ns_per_vstep},
+                         {"scalar_benchmark", s.benchmark},
+                         {"batch_ns_per_update", b.ns_per_vstep},
+                         {"batch_benchmark", b.benchmark}};
     }
-    o += std::string("}") + (i + 1 < m.kernels.size() ? ",\n" : "\n");
+    kernels.push_back(std::move(e));
   }
-  return o + "]\n}\n";
+  j["kernels"] = std::move(kernels);
+  return io::json_text(j, 2);
 }
 
 }  // namespace strapbench::validate

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "strapbench/io/json.hpp"
 #include "strapbench/sensors/grades.hpp"
 
 namespace strapbench::montecarlo {
@@ -63,7 +64,9 @@ Result run(const Options& opt);
 /// Quantile of χ²_k (Wilson–Hilferty: 1.7e-4 relative in the 0.5% tails at k = 100, less for larger k).
 double chi2_quantile(double p, double k);
 
-std::string result_json(const Options& opt, const Result& r);
+/// montecarlo.json: the options, the grade, the test's verdict, the timings and, last, the statistics per
+/// output time (io::json_text with expand 2 writes each output time on one line).
+io::Json result_json(const Options& opt, const Result& r);
 std::string summary_text(const Options& opt, const Result& r);
 /// Per output time: t, the non-finite count, the mean (9) and the covariance (81, row-major), 17
 /// significant digits (every double as it is): the file that shows bit-identity between runs.

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "strapbench/io/json.hpp"
 #include "strapbench/sensors/imu_error.hpp"
 
 namespace strapbench::sensors {
@@ -25,8 +26,8 @@ const ImuGrade* find_imu_grade(const std::string& name);
 /// file:line (or the option `what`).
 ImuGrade load_imu_grade(const std::string& name_or_file, const std::string& what = "--imu-errors");
 
-/// Every field as `"name": value`, plus name and device_class: a JSON object.
-std::string imu_grade_json(const ImuGrade& g, const std::string& indent = "  ");
+/// Name, device_class, then every field as `"name": value`: a JSON object (io::json_text writes it).
+io::Json imu_grade_json(const ImuGrade& g);
 
 /// The fields by name, for files and JSON (one list, so the two cannot disagree).
 struct SpecField {
