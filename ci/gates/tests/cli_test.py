@@ -100,5 +100,8 @@ with tempfile.TemporaryDirectory() as d:
     m = load(merged)
     assert len(m["rows"]) == len(base["rows"]), (len(m["rows"]), len(base["rows"]))
     key = lambda r: (r["kernel"], r["item"], r["metric"])
-    assert sorted(m["rows"], key=key) == sorted(base["rows"], key=key), "seed's rows measured afresh"
+    # The rewritten file gives a diverged row's null its reason ("value_null_reason"); the values are equal.
+    plain = lambda rows: sorted(({k: v for k, v in r.items() if not k.endswith("_null_reason")} for r in rows), key=key)
+    assert plain(m["rows"]) == plain(base["rows"]), "seed's rows measured afresh"
+    assert all(r["value_null_reason"].startswith("non-finite") for r in m["rows"] if r["value"] is None)
 print("ok")
