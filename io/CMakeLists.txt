@@ -6,8 +6,8 @@ add_library(strapbench_io STATIC src/text_table.cpp src/imu_file.cpp src/imu_str
                           src/gps_time.cpp src/json.cpp)
 add_library(strapbench::io ALIAS strapbench_io)
 target_include_directories(strapbench_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# json.hpp: nlohmann::ordered_json in its interface (header-only).
-target_link_libraries(strapbench_io PUBLIC strapbench::kernels nlohmann_json::nlohmann_json PRIVATE strapbench_options)
+target_link_libraries(strapbench_io PUBLIC nlohmann_json::nlohmann_json)  # json.hpp's io::Json (header-only)
+target_link_libraries(strapbench_io PUBLIC strapbench::kernels PRIVATE strapbench_options)
 
 if(STRAPBENCH_BUILD_TESTS)
   add_subdirectory(tests)

@@ -16,7 +16,7 @@
 namespace strapbench::reference {
 
 namespace {
-constexpr const char* kTruthEcefFile = "truth_ecef.txt";
+constexpr char kTruthEcefFile[] = "truth_ecef.txt";
 constexpr const char* kTruthEcefHeader =
     "# time[s] x y z [m] v_x v_y v_z [m/s] (ECEF, WGS84; velocity relative to the Earth) q_be w x y z (body "
     "FRD "

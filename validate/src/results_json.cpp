@@ -7,6 +7,7 @@
 #endif
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 
 #include "strapbench/io/json.hpp"
@@ -34,6 +35,25 @@ std::string quoted(const std::string& s) {
   return t;
 }
 
+/// A CSV row's first fields: the kernel's name and the case's id.
+std::string csv_head(const MatrixResults& m, int kernel, int case_index) {
+  return std::string(kernel_table()[std::size_t(kernel)].info->name) + "," +
+         m.spec.cases[std::size_t(case_index)].id + ",";
+}
+
+/// Numbers as CSV fields, each followed by its comma.
+std::string csv_numbers(std::initializer_list<double> xs) {
+  std::string o;
+  for (const double x : xs)
+    o.append(num(x)).append(",");
+  return o;
+}
+
+/// A closed-form row's last fields (coning and sculling alike), and the line's end.
+std::string csv_form_tail(const std::string& limit, bool flagged, const std::string& note) {
+  return quoted(limit) + "," + (flagged ? "1" : "0") + "," + quoted(note) + "\n";
+}
+
 io::Json stats(const ErrorStats& s, double scale = 1.0) {
   return {{"max", s.max * scale}, {"rms", s.rms * scale}, {"final", s.final * scale}};
 }
@@ -46,16 +66,14 @@ io::Json fit_json(const OrderFit& f) {
           {"ok", f.ok}};
 }
 
-/// The members a closed-form row (coning or sculling) starts with.
-io::Json form_head(int kernel, int case_index, double imu_rate) {
-  return {{"kernel", kernel}, {"case", case_index}, {"imu_rate", imu_rate}};
-}
-
-/// ... and those it ends with.
-void form_tail(io::Json& j, const std::string& limit, bool flagged, const std::string& note) {
-  j["limit"] = limit;
-  j["flagged"] = flagged;
-  j["note"] = note;
+/// A closed-form row, coning or sculling: kernel, case and rate, the form's own members, then limit,
+/// flagged and note.
+template <class Row>
+io::Json form_json(const Row& r, const io::Json& own) {
+  io::Json j = {{"kernel", r.kernel}, {"case", r.case_index}, {"imu_rate", r.imu_rate}};
+  j.update(own);
+  j.update(io::Json{{"limit", r.limit}, {"flagged", r.flagged}, {"note", r.note}});
+  return j;
 }
 
 io::Json kernel_json(int index) {
@@ -153,33 +171,25 @@ std::string results_json(const MatrixResults& m, const Analysis& a, const std::s
                       {"flagged", r.flagged},
                       {"note", r.note}});
   Json closed = Json::array(), sculling = Json::array(), pareto = Json::array(), recs = Json::array();
-  for (const ClosedFormRow& r : a.closed_forms) {
-    Json j = form_head(r.kernel, r.case_index, r.imu_rate);
-    j.update(Json{{"alpha_rad", r.alpha_rad},
-                  {"omega_radps", r.omega_radps},
-                  {"omega_T", r.omega_T},
-                  {"form", r.form},
-                  {"theory_radps", r.theory_radps},
-                  {"measured_radps", r.measured_radps},
-                  {"ratio", r.ratio}});
-    form_tail(j, r.limit, r.flagged, r.note);
-    closed.push_back(std::move(j));
-  }
-  for (const ScullingFormRow& r : a.sculling_forms) {
-    Json j = form_head(r.kernel, r.case_index, r.imu_rate);
-    j.update(Json{{"theta0_rad", r.theta0_rad},
-                  {"accel_mps2", r.accel_mps2},
-                  {"gamma_mps2", r.gamma_mps2},
-                  {"omega_radps", r.omega_radps},
-                  {"omega_T", r.omega_T},
-                  {"form", r.form},
-                  {"theory_mps2", r.theory_mps2},
-                  {"measured_mps2", r.measured_mps2},
-                  {"ratio", r.ratio},
-                  {"next_rel", r.next_rel}});
-    form_tail(j, r.limit, r.flagged, r.note);
-    sculling.push_back(std::move(j));
-  }
+  for (const ClosedFormRow& r : a.closed_forms)
+    closed.push_back(form_json(r, {{"alpha_rad", r.alpha_rad},
+                                   {"omega_radps", r.omega_radps},
+                                   {"omega_T", r.omega_T},
+                                   {"form", r.form},
+                                   {"theory_radps", r.theory_radps},
+                                   {"measured_radps", r.measured_radps},
+                                   {"ratio", r.ratio}}));
+  for (const ScullingFormRow& r : a.sculling_forms)
+    sculling.push_back(form_json(r, {{"theta0_rad", r.theta0_rad},
+                                     {"accel_mps2", r.accel_mps2},
+                                     {"gamma_mps2", r.gamma_mps2},
+                                     {"omega_radps", r.omega_radps},
+                                     {"omega_T", r.omega_T},
+                                     {"form", r.form},
+                                     {"theory_mps2", r.theory_mps2},
+                                     {"measured_mps2", r.measured_mps2},
+                                     {"ratio", r.ratio},
+                                     {"next_rel", r.next_rel}}));
   for (std::size_t c = 0; c < a.pareto_att.size(); ++c)
     pareto.push_back({{"case", c}, {"att", a.pareto_att[c]}, {"vel", a.pareto_vel[c]}});
   for (const Recommendation& r : a.recommendations)
@@ -206,7 +216,6 @@ std::string results_json(const MatrixResults& m, const Analysis& a, const std::s
 }
 
 std::string runs_csv(const MatrixResults& m) {
-  const auto& table = kernel_table();
   std::string o =
       "kernel,case,imu_rate_hz,nav_rate_hz,imu_view,nav_view,updates,flops_per_s,att_max_rad,att_rms_rad,"
       "att_final_rad,att_max_arcsec,heading_max_rad,heading_rms_rad,vel_max_mps,vel_rms_mps,vel_final_mps,"
@@ -218,56 +227,51 @@ std::string runs_csv(const MatrixResults& m) {
     const AlgorithmErrors& g = r.algorithm;
     const bool al = r.has_algorithm, co = al && g.has_coning;
     auto opt = [](bool have, double x) { return have ? num(x) : std::string(); };
-    o += std::string(table[r.kernel].info->name) + "," + m.spec.cases[r.case_index].id + "," +
-         num(r.imu_rate) + "," + num(r.nav_rate) + "," + (r.imu_view ? "1" : "0") + "," +
-         (r.nav_view ? "1" : "0") + "," + std::to_string(n.updates) + "," + num(r.flops_per_second) + "," +
-         num(n.att_rad.max) + "," + num(n.att_rad.rms) + "," + num(n.att_rad.final) + "," +
-         num(n.att_rad.max * kArcsecPerRad) + "," + num(n.heading_rad.max) + "," + num(n.heading_rad.rms) +
-         "," + num(n.vel_mps.max) + "," + num(n.vel_mps.rms) + "," + num(n.vel_mps.final) + "," +
-         num(n.horiz_m.max) + "," + num(n.horiz_m.rms) + "," + num(n.vert_m.max) + "," + num(n.vert_m.rms) +
-         "," + num(n.att_drift_deg_h) + "," + num(n.heading_drift_deg_h) + "," + num(n.vel_drift_mps_h) +
-         "," + num(n.horiz_drift_m_h) + "," + opt(co, g.coning_drift_radps) + "," +
-         opt(co, g.coning_rms_rad) + "," + opt(al, g.att_update_drift_radps) + "," +
-         opt(al, g.att_update_rms_rad) + "," + opt(al, g.dv_drift_mps2) + "," + opt(al, g.dv_rms_mps) + "\n";
+    o += csv_head(m, r.kernel, r.case_index) + num(r.imu_rate) + "," + num(r.nav_rate) + "," +
+         (r.imu_view ? "1" : "0") + "," + (r.nav_view ? "1" : "0") + "," + std::to_string(n.updates) + "," +
+         num(r.flops_per_second) + "," + num(n.att_rad.max) + "," + num(n.att_rad.rms) + "," +
+         num(n.att_rad.final) + "," + num(n.att_rad.max * kArcsecPerRad) + "," + num(n.heading_rad.max) +
+         "," + num(n.heading_rad.rms) + "," + num(n.vel_mps.max) + "," + num(n.vel_mps.rms) + "," +
+         num(n.vel_mps.final) + "," + num(n.horiz_m.max) + "," + num(n.horiz_m.rms) + "," +
+         num(n.vert_m.max) + "," + num(n.vert_m.rms) + "," + num(n.att_drift_deg_h) + "," +
+         num(n.heading_drift_deg_h) + "," + num(n.vel_drift_mps_h) + "," + num(n.horiz_drift_m_h) + "," +
+         opt(co, g.coning_drift_radps) + "," + opt(co, g.coning_rms_rad) + "," +
+         opt(al, g.att_update_drift_radps) + "," + opt(al, g.att_update_rms_rad) + "," +
+         opt(al, g.dv_drift_mps2) + "," + opt(al, g.dv_rms_mps) + "\n";
   }
   return o;
 }
 
 std::string orders_csv(const MatrixResults& m, const Analysis& a) {
-  const auto& table = kernel_table();
   std::string o = "kernel,case,metric,declared,fitted,points,floor_reached,flagged,note\n";
   for (const OrderRow& r : a.orders)
-    o += std::string(table[r.kernel].info->name) + "," + m.spec.cases[r.case_index].id + "," + r.metric +
-         "," + (r.declared >= 0 ? std::to_string(r.declared) : "") + "," +
+    o += csv_head(m, r.kernel, r.case_index) + r.metric + "," +
+         (r.declared >= 0 ? std::to_string(r.declared) : "") + "," +
          (r.fit.points >= 2 ? num(r.fit.order) : "") + "," + std::to_string(r.fit.points) + "," +
          (r.fit.floor_reached ? "1" : "0") + "," + (r.flagged ? "1" : "0") + "," + quoted(r.note) + "\n";
   return o;
 }
 
 std::string closed_forms_csv(const MatrixResults& m, const Analysis& a) {
-  const auto& table = kernel_table();
   std::string o =
       "kernel,case,imu_rate_hz,alpha_rad,omega_radps,omega_T,form,theory_radps,measured_radps,ratio,limit,"
       "flagged,note\n";
   for (const ClosedFormRow& r : a.closed_forms)
-    o += std::string(table[r.kernel].info->name) + "," + m.spec.cases[r.case_index].id + "," +
-         num(r.imu_rate) + "," + num(r.alpha_rad) + "," + num(r.omega_radps) + "," + num(r.omega_T) + "," +
-         quoted(r.form) + "," + num(r.theory_radps) + "," + num(r.measured_radps) + "," + num(r.ratio) + "," +
-         quoted(r.limit) + "," + (r.flagged ? "1" : "0") + "," + quoted(r.note) + "\n";
+    o += csv_head(m, r.kernel, r.case_index) +
+         csv_numbers({r.imu_rate, r.alpha_rad, r.omega_radps, r.omega_T}) + quoted(r.form) + "," +
+         csv_numbers({r.theory_radps, r.measured_radps, r.ratio}) + csv_form_tail(r.limit, r.flagged, r.note);
   return o;
 }
 
 std::string sculling_forms_csv(const MatrixResults& m, const Analysis& a) {
-  const auto& table = kernel_table();
   std::string o =
       "kernel,case,imu_rate_hz,theta0_rad,accel_mps2,gamma_mps2,omega_radps,omega_T,form,theory_mps2,"
       "measured_mps2,ratio,next_rel,limit,flagged,note\n";
   for (const ScullingFormRow& r : a.sculling_forms)
-    o += std::string(table[r.kernel].info->name) + "," + m.spec.cases[r.case_index].id + "," +
-         num(r.imu_rate) + "," + num(r.theta0_rad) + "," + num(r.accel_mps2) + "," + num(r.gamma_mps2) + "," +
-         num(r.omega_radps) + "," + num(r.omega_T) + "," + quoted(r.form) + "," + num(r.theory_mps2) + "," +
-         num(r.measured_mps2) + "," + num(r.ratio) + "," + num(r.next_rel) + "," + quoted(r.limit) + "," +
-         (r.flagged ? "1" : "0") + "," + quoted(r.note) + "\n";
+    o += csv_head(m, r.kernel, r.case_index) +
+         csv_numbers({r.imu_rate, r.theta0_rad, r.accel_mps2, r.gamma_mps2, r.omega_radps, r.omega_T}) +
+         quoted(r.form) + "," + csv_numbers({r.theory_mps2, r.measured_mps2, r.ratio, r.next_rel}) +
+         csv_form_tail(r.limit, r.flagged, r.note);
   return o;
 }
 
