@@ -84,7 +84,7 @@ std::string reason_of(const Json& v) {
 
 void newline(std::string& out, int depth) {
   out += '\n';
-  out.append(std::size_t(2 * depth), ' ');
+  out.append(2 * std::size_t(depth), ' ');
 }
 
 void write(std::string& out, const Json& j, int depth, int expand) {
