@@ -3,9 +3,6 @@
 //   work:     census and Valgrind instruction counts per vehicle-step against ci/baselines/work.json;
 //   speed:    two strapbench_bench binaries interleaved, a Mann–Whitney U test (ci/gates/speed_gate.py).
 // Exit codes: 0 pass, 1 regression, 2 could not run (bad baseline, unknown kernel, missing tool).
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
-#pragma GCC diagnostic ignored "-Wrestrict"  // GCC PR 105329, inside std::string concatenation
-#endif
 #include <unistd.h>
 
 #include <algorithm>

@@ -3,11 +3,6 @@
 // Runs the matrix (validate/matrix.hpp), analyses it (validate/analysis.hpp) and writes DIR/results.json,
 // DIR/runs.csv, DIR/orders.csv, DIR/closed_forms.csv, DIR/sculling_forms.csv, DIR/cost.json, the plots
 // (validate/plot_report.py, when /usr/bin/python3 has matplotlib) and DIR/report.md last. Progress on stderr.
-// GCC 12 warns -Wrestrict inside std::string concatenation at -O2 (a false positive: GCC PR 105329); the
-// pragma comes first so that it covers <string>, where the warning is reported.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

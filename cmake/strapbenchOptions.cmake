@@ -5,6 +5,12 @@ add_library(strapbench_options INTERFACE)
 # GCC 12 reports its own AVX-512 intrinsics (_mm512_undefined_pd) as uninitialized once inlined: silenced.
 target_compile_options(strapbench_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-psabi -Wno-uninitialized
                                                     $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+# GCC 12 reports -Wrestrict inside libstdc++'s own std::string concatenation and char_traits::copy once
+# inlined at -O2, a false positive (GCC bugs 105329 and 105651): silenced for GCC 12 alone, so that every
+# other compiler still warns. In place of a pragma in each file that concatenates strings.
+target_compile_options(
+  strapbench_options
+  INTERFACE $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_GREATER_EQUAL:$<CXX_COMPILER_VERSION>,12>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 # The floating-point rule for every own target, whether or not it links strapbench::kernels (which carries
 # it to consumers).
 target_compile_options(strapbench_options INTERFACE -ffp-contract=off

@@ -1,10 +1,5 @@
 // report.md: the matrix and its analysis for people. Every number comes from the same structures as
 // results.json; the timing section is the only part that changes between two runs.
-// GCC 12 warns -Wrestrict inside std::string concatenation at -O2 (a false positive: GCC PR 105329); the
-// pragma comes first so that it covers <string>, where the warning is reported.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -1,9 +1,4 @@
 // results.json and the CSV tables: every number of the matrix and its analysis, at 17 significant digits.
-// GCC 12 warns -Wrestrict inside std::string concatenation at -O2 (a false positive: GCC PR 105329); the
-// pragma comes first so that it covers <string>, where the warning is reported.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
 #include <cmath>
 #include <cstdio>
 #include <string>
