@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstddef>
+#include <numbers>
+#include <span>
 
 #include "strapbench/convert/attitude.hpp"
 #include "strapbench/nav/increment.hpp"
@@ -15,7 +17,7 @@ namespace strapbench::bench {
 inline constexpr double kWorkloadDt = 0.01;  ///< the workload's sample interval [s]
 
 inline NavState<double> vehicle_initial(std::size_t i) {
-  const double u = double(i % 97) / 97.0, deg = M_PI / 180.0;
+  const double u = double(i % 97) / 97.0, deg = std::numbers::pi / 180.0;
   return NavState<double>::initial(quat_from_euler(Euler<double>{0.3 * u, -0.2 * u, 6.0 * u - 3.0}),
                                    Vec3<double>{40.0 * u, -10.0 + 3.0 * u, 0.5 * u},
                                    (-75.0 + 150.0 * u) * deg, double(i % 13) * 0.4, 50.0 + 900.0 * u);

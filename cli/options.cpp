@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 #include <sstream>
 
 #include "strapbench/earth/gravity_model.hpp"
@@ -341,7 +342,7 @@ io::ImuReadOptions ImuOptions::read_options() const {
   read.t0 = 0.0;
   read.max_gap = max_gap;
   read.plausible = true;
-  read.max_rate_rad_s = max_rate_dps * M_PI / 180.0;
+  read.max_rate_rad_s = max_rate_dps * std::numbers::pi / 180.0;
   read.max_accel_mps2 = max_accel;
   read.first_is_history = history();
   return read;

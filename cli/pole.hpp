@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,7 @@ namespace strapbench::cli {
 
 /// (R_N + h) cos φ [m]: negative for a height below the Earth's centre (a diverged state, not a pole).
 inline double pole_axis_distance(const io::NavRecord& r) {
-  const double lat = r.lat_deg * M_PI / 180.0;
+  const double lat = r.lat_deg * std::numbers::pi / 180.0;
   return (wgs84::radii(lat).R_N + r.h) * std::cos(lat);
 }
 

@@ -3,6 +3,7 @@
 // (plausibility bounds, --first-sample history). An accepted file must give finite records with strictly
 // increasing time, turn into increments, and read back bit for bit from what the writer makes of it.
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "fuzz_support.hpp"
@@ -62,7 +63,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (int variant = 0; variant < 4; ++variant) {
     io::ImuReadOptions opt{.t0 = 0.0};
     opt.plausible = variant & 1;
-    opt.max_rate_rad_s = 10000.0 * M_PI / 180.0;  // the CLI's defaults (--max-rate-dps, --max-accel)
+    // the CLI's defaults (--max-rate-dps, --max-accel)
+    opt.max_rate_rad_s = 10000.0 * std::numbers::pi / 180.0;
     opt.max_accel_mps2 = 2000.0;
     opt.first_is_history = variant & 2;
     std::vector<io::ImuRecord> records;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 #include <utility>
 
@@ -24,7 +25,7 @@
 namespace strapbench::io {
 
 namespace {
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::array<std::string_view, kNavColumns> kNavNames = {"time", "lat", "lon",  "h",     "v_N",
                                                                  "v_E",  "v_D", "roll", "pitch", "yaw"};
 constexpr const char* kNavHeader = "# time[s] lat lon [deg] h[m] v_N v_E v_D [m/s] roll pitch yaw [deg]\n";

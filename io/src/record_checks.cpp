@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <vector>
 
 #include "strapbench/io/error.hpp"
@@ -54,7 +55,7 @@ std::string imu_sample_problem(const ImuRecord& r, double t_prev, bool first, co
   const double dt = r.t - t_prev;
   const double dtheta = safe_norm(r.dtheta), dvel = safe_norm(r.dvel);
   char buf[320];
-  if (!(dtheta < M_PI)) {
+  if (!(dtheta < std::numbers::pi)) {
     std::snprintf(
         buf, sizeof buf,
         "fields 2-4 (dtheta): |dtheta| = %.6g rad in one sample, not below pi: no coning or sculling "
@@ -67,7 +68,7 @@ std::string imu_sample_problem(const ImuRecord& r, double t_prev, bool first, co
         buf, sizeof buf,
         "fields 2-4 (dtheta): %.6g deg/s (|dtheta| = %.6g rad over %.6g s) exceeds the bound of %.6g "
         "deg/s (--max-rate-dps widens it)",
-        dtheta / dt * 180.0 / M_PI, dtheta, dt, opt.max_rate_rad_s * 180.0 / M_PI);
+        dtheta / dt * 180.0 / std::numbers::pi, dtheta, dt, opt.max_rate_rad_s * 180.0 / std::numbers::pi);
     return buf;
   }
   if (dvel > opt.max_accel_mps2 * dt) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/record_checks.hpp"
@@ -88,7 +89,7 @@ std::size_t check_mechanize(std::span<const io::ImuRecord> imu, const io::NavRec
   read.t0 = init.t;
   read.max_gap = opt.max_gap;
   read.plausible = true;
-  read.max_rate_rad_s = opt.max_rate_dps * M_PI / 180.0;
+  read.max_rate_rad_s = opt.max_rate_dps * std::numbers::pi / 180.0;
   read.max_accel_mps2 = opt.max_accel;
   io::check_imu_records(imu, read, row("imu"));
   return 1 + imu.size() / std::size_t(info.samples);

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 
 #include "strapbench/io/error.hpp"
@@ -17,7 +18,7 @@ struct Unit {
   double to_si;
 };
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::vector<Unit> units_of(Quantity q) {
   switch (q) {
@@ -26,7 +27,11 @@ std::vector<Unit> units_of(Quantity q) {
     case Quantity::kAngle:
       return {{"", 1.0}, {"rad", 1.0}, {"deg", kDeg}, {"mrad", 1e-3}};
     case Quantity::kAngularRate:
-      return {{"", 1.0}, {"rad/s", 1.0}, {"deg/s", kDeg}, {"Hz", 2.0 * M_PI}, {"rpm", 2.0 * M_PI / 60.0}};
+      return {{"", 1.0},
+              {"rad/s", 1.0},
+              {"deg/s", kDeg},
+              {"Hz", 2.0 * std::numbers::pi},
+              {"rpm", 2.0 * std::numbers::pi / 60.0}};
     case Quantity::kLength:
       return {{"", 1.0}, {"m", 1.0}, {"km", 1e3}, {"cm", 1e-2}, {"mm", 1e-3}};
     case Quantity::kSpeed:

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "strapbench/reference/frames.hpp"
@@ -67,7 +68,7 @@ QuadratureRule choose_rule(const Spectrum& s, double h) {
     const double hs = h / m;
     for (int n = 3; n <= 10; ++n) {
       const double x_osc = 2.0 * s.omega * hs;
-      const double x_step = 2.0 * hs / (M_PI * s.tau);
+      const double x_step = 2.0 * hs / (std::numbers::pi * s.tau);
       const bool osc_ok = x_osc == 0 || 2 * n * std::log(x_osc) + log_gl_constant(n) < log_target;
       const bool step_ok = x_step == 0 || 2 * n * std::log(x_step) < log_target;
       if (osc_ok && step_ok)

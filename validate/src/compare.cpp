@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "strapbench/convert/attitude.hpp"
 #include "strapbench/earth/wgs84.hpp"
@@ -13,7 +14,7 @@ namespace strapbench::validate {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kSameTime = 1e-9;  ///< [s]
 
 Quat<double> attitude(const io::NavRecord& r) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "strapbench/convert/attitude.hpp"
 #include "strapbench/convert/ecef.hpp"
@@ -42,7 +43,7 @@ Vec3<double> rotvec(const Quat<double>& q) {
 }  // namespace
 
 TruthEpoch truth_epoch(const io::NavRecord& truth) {
-  constexpr double kDeg = M_PI / 180.0;
+  constexpr double kDeg = std::numbers::pi / 180.0;
   const double lat = truth.lat_deg * kDeg, lon = truth.lon_deg * kDeg;
   const Quat<double> q_bn =
       quat_from_euler(Euler<double>{truth.roll_deg * kDeg, truth.pitch_deg * kDeg, truth.yaw_deg * kDeg});

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace strapbench::validate {
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / M_PI;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 template <class F>
 void for_each_error(NavErrors& e, F&& f) {

@@ -1,6 +1,7 @@
 // results.json and the CSV tables: every number of the matrix and its analysis, at 17 significant digits.
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
 #include "strapbench/validate/kernel_table.hpp"
@@ -10,7 +11,7 @@ namespace strapbench::validate {
 
 namespace {
 
-constexpr double kArcsecPerRad = 180.0 * 3600.0 / M_PI;
+constexpr double kArcsecPerRad = 180.0 * 3600.0 / std::numbers::pi;
 
 std::string num(double x) {
   if (!std::isfinite(x))

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <numbers>
 
 #include "strapbench/convert/attitude.hpp"
 #include "strapbench/reference/params.hpp"
@@ -10,9 +11,9 @@
 
 namespace strapbench::reference::motion {
 
-inline constexpr double kDeg = M_PI / 180.0;
-inline constexpr double kHz = 2.0 * M_PI;  ///< rad/s per Hz
-inline constexpr double kG0 = 9.80665;     ///< standard gravity [m/s²], for parameters in g
+inline constexpr double kDeg = std::numbers::pi / 180.0;
+inline constexpr double kHz = 2.0 * std::numbers::pi;  ///< rad/s per Hz
+inline constexpr double kG0 = 9.80665;                 ///< standard gravity [m/s²], for parameters in g
 inline constexpr double kInf = 1e300;
 
 inline ParamSpec lat_spec(double deg) {

@@ -1,6 +1,8 @@
 // drive: a land vehicle, ten minutes of stop-and-go on a winding, hilly ring road, with road vibration.
 #pragma once
 
+#include <numbers>
+
 #include "strapbench/reference/motions/common.hpp"
 
 namespace strapbench::reference::motion {
@@ -47,9 +49,9 @@ struct Drive {
         speed(p.get("speed")),
         ring(p.get("ring")),
         meander(p.get("meander")),
-        k_meander(2 * M_PI / p.get("meander_len")),
+        k_meander(2 * std::numbers::pi / p.get("meander_len")),
         hill(p.get("hill")),
-        k_hill(2 * M_PI / p.get("hill_len")),
+        k_hill(2 * std::numbers::pi / p.get("hill_len")),
         vib_accel(p.get("vib_accel")),
         vib_omega(p.get("vib_freq")),
         vib_angle(p.get("vib_angle")) {}

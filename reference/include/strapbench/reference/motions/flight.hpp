@@ -1,6 +1,8 @@
 // flight: an aircraft climbing, S-turning in coordinated turns, descending, with two 360° rolls.
 #pragma once
 
+#include <numbers>
+
 #include "strapbench/reference/motions/common.hpp"
 
 namespace strapbench::reference::motion {
@@ -35,11 +37,11 @@ struct Flight {
       : origin(p.get("lat"), p.get("lon"), p.get("h")),
         course(p.get("course")),
         speed(p.get("speed")),
-        omega_s(2 * M_PI / p.get("turn_period")),
+        omega_s(2 * std::numbers::pi / p.get("turn_period")),
         amp(p.get("turn_accel") / (omega_s * omega_s)),
         climb(p.get("climb")),
         roll_rate(p.get("roll_rate")),
-        tau_roll(M_PI / roll_rate) {}
+        tau_roll(std::numbers::pi / roll_rate) {}
 
   /// (north, east, up) [m] from the origin.
   template <class U>
@@ -59,7 +61,7 @@ struct Flight {
     const S yaw = atan2(v.y, v.x);
     const S pitch = atan2(v.z, v_h);
     const S bank = atan((v.x * a.y - v.y * a.x) / (v_h * kG0));
-    const S rolls = (2 * M_PI) * (step(t, 100.0, tau_roll) - step(t, 440.0, tau_roll));
+    const S rolls = (2 * std::numbers::pi) * (step(t, 100.0, tau_roll) - step(t, 440.0, tau_roll));
     Pose<S> p;
     origin.apply(tr.x.c[0], tr.y.c[0], tr.z.c[0], p.lat, p.lon, p.h);
     p.q_bn = quat_rpy(bank + rolls, pitch, yaw);
