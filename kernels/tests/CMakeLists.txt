@@ -1,6 +1,7 @@
 set(_libs strapbench::kernels strapbench_eigen_baseline)
 strapbench_add_test(NAME kernels_lane_test SOURCES lane_test.cpp LIBS ${_libs} LABELS unit lanes)
 strapbench_add_test(NAME kernels_trig_test SOURCES trig_test.cpp LIBS ${_libs} LABELS unit lanes)
+strapbench_add_test(NAME kernels_gauss_jordan_test SOURCES gauss_jordan_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_earth_test SOURCES earth_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_convert_test SOURCES convert_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_seed_test SOURCES seed_test.cpp LIBS ${_libs} LABELS unit)

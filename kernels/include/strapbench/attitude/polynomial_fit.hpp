@@ -9,6 +9,7 @@
 #include <span>
 
 #include "strapbench/lane/vec3.hpp"
+#include "strapbench/math/gauss_jordan.hpp"
 
 namespace strapbench::polyfit {
 
@@ -23,7 +24,7 @@ struct FitMatrix {
 template <int N>
 constexpr FitMatrix<N> make_fit_inverse() {
   using R = long double;
-  R a[N][2 * N] = {};
+  R a[N][N] = {};
   for (int i = 0; i < N; ++i) {
     R lo = R(i) / N, hi = R(i + 1) / N, plo = lo, phi = hi;
     for (int j = 0; j < N; ++j) {
@@ -31,33 +32,12 @@ constexpr FitMatrix<N> make_fit_inverse() {
       plo *= lo;
       phi *= hi;
     }
-    a[i][N + i] = 1.0;
   }
-  for (int c = 0; c < N; ++c) {
-    int p = c;
-    for (int r = c + 1; r < N; ++r)
-      if ((a[r][c] < 0 ? -a[r][c] : a[r][c]) > (a[p][c] < 0 ? -a[p][c] : a[p][c]))
-        p = r;
-    for (int k = 0; k < 2 * N; ++k) {
-      const R t = a[c][k];
-      a[c][k] = a[p][k];
-      a[p][k] = t;
-    }
-    const R d = a[c][c];
-    for (int k = 0; k < 2 * N; ++k)
-      a[c][k] /= d;
-    for (int r = 0; r < N; ++r) {
-      if (r == c)
-        continue;
-      const R f = a[r][c];
-      for (int k = 0; k < 2 * N; ++k)
-        a[r][k] -= f * a[c][k];
-    }
-  }
+  math::invert(a);
   FitMatrix<N> out{};
   for (int i = 0; i < N; ++i)
     for (int j = 0; j < N; ++j)
-      out.inv[i][j] = a[i][N + j];
+      out.inv[i][j] = a[i][j];
   return out;
 }
 

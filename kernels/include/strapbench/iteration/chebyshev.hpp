@@ -14,6 +14,8 @@
 // and cell-integral matrices, both well conditioned), rounded once to double.
 #pragma once
 
+#include "strapbench/math/gauss_jordan.hpp"
+
 namespace strapbench::chebyshev {
 
 using R = long double;
@@ -55,41 +57,6 @@ constexpr R cheb_integral(int k, R x) {
   return F(x) - F(R(-1));
 }
 
-/// In-place inverse of an n×n matrix (row-major, n ≤ 32) by Gauss–Jordan with partial pivoting.
-template <int n>
-constexpr void invert(R (&a)[n][n]) {
-  R w[n][2 * n] = {};
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j)
-      w[i][j] = a[i][j];
-    w[i][n + i] = 1;
-  }
-  for (int c = 0; c < n; ++c) {
-    int p = c;
-    for (int r = c + 1; r < n; ++r)
-      if ((w[r][c] < 0 ? -w[r][c] : w[r][c]) > (w[p][c] < 0 ? -w[p][c] : w[p][c]))
-        p = r;
-    for (int k = 0; k < 2 * n; ++k) {
-      const R t = w[c][k];
-      w[c][k] = w[p][k];
-      w[p][k] = t;
-    }
-    const R d = w[c][c];
-    for (int k = 0; k < 2 * n; ++k)
-      w[c][k] /= d;
-    for (int r = 0; r < n; ++r) {
-      if (r == c)
-        continue;
-      const R f = w[r][c];
-      for (int k = 0; k < 2 * n; ++k)
-        w[r][k] -= f * w[c][k];
-    }
-  }
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      a[i][j] = w[i][n + j];
-}
-
 /// x_m = −cos(mπ/(K−1)), ascending from −1 to 1.
 template <int K>
 constexpr R node_x(int m) {
@@ -119,7 +86,7 @@ constexpr Tables<M, K> make_tables() {
   for (int i = 0; i < M; ++i)
     for (int k = 0; k < M; ++k)
       A[i][k] = (cheb_integral(k, R(2 * (i + 1)) / M - 1) - cheb_integral(k, R(2 * i) / M - 1)) / 2;
-  invert<M>(A);  // now c = A Δ
+  math::invert(A);  // now c = A Δ
   // Chebyshev Vandermonde at the nodes, V_mk = T_k(x_m), k < K.
   R V[K][K] = {};
   for (int m = 0; m < K; ++m)
@@ -139,7 +106,7 @@ constexpr Tables<M, K> make_tables() {
     t.mid_weight[m][1] = double(-4 * tau * (tau - 1));
     t.mid_weight[m][2] = double(2 * tau * (tau - R(0.5)));
   }
-  invert<K>(V);  // coefficients of the interpolant: c_k = Σ_j V⁻¹_kj f_j
+  math::invert(V);  // coefficients of the interpolant: c_k = Σ_j V⁻¹_kj f_j
   for (int m = 0; m < K; ++m)
     for (int j = 0; j < K; ++j) {
       R s = 0;
