@@ -41,12 +41,7 @@ struct Composed {
     Attitude::update(s, in, e_zeta.w_in_n() * dt);
     const position::Geodetic<T> p = Position::update(s, vel.v_n, dt, e_prev, vel.mid);
 
-    s.dtheta_prev = in[N - 1].dtheta;
-    s.dvel_prev = in[N - 1].dvel;
-    s.v_n_prev = s.v_n;
-    s.lat_prev = s.lat;
-    s.h_prev = s.h;
-    s.dt_prev = dt;
+    s.push_history(in[N - 1].dtheta, in[N - 1].dvel, s.v_n, dt);
     s.v_n = vel.v_n;
     s.lat = p.lat;
     s.lon = p.lon;

@@ -144,12 +144,7 @@ struct FunctionalIteration {
     // 5. The state at t_k, then the history for the next update.
     const Quat<T> q_n = quat_from_small_rotvec_series(-zeta[K - 1]);  // q_{n(k−1)}^{n(k)}, |ζ| ≪ 1 rad
     s.q_bn = renormalized(q_n * (s.q_bn * q_b[K - 1]));
-    s.dtheta_prev = in[M - 1].dtheta;
-    s.dvel_prev = in[M - 1].dvel;
-    s.v_n_prev = s.v_n;
-    s.lat_prev = s.lat;
-    s.h_prev = s.h;
-    s.dt_prev = dt;
+    s.push_history(in[M - 1].dtheta, in[M - 1].dvel, s.v_n, dt);
     s.v_n = v[K - 1];
     s.lat = lat[K - 1];
     s.lon = lon[K - 1];

@@ -56,12 +56,7 @@ struct SeedKernel {
 
     const auto p = position::midpoint<T>({s.lat, s.lon, s.h}, s.v_n, v_new, dt, e_mid.radii.R_M);
 
-    s.dtheta_prev = m.dtheta;
-    s.dvel_prev = m.dvel;
-    s.v_n_prev = s.v_n;
-    s.lat_prev = s.lat;
-    s.h_prev = s.h;
-    s.dt_prev = dt;
+    s.push_history(m.dtheta, m.dvel, s.v_n, dt);
     s.q_bn = q_new;
     s.v_n = v_new;
     s.lat = p.lat;

@@ -176,12 +176,7 @@ struct SeedWander {
     const NePosition<T> p1 = wander::view_from_quat_ne(q_ne_new);
     const Quat<T> q_wn1 = wander::quat_z_from_cos_sin(p1.cos_wa, p1.sin_wa);
 
-    s.dtheta_prev = m.dtheta;
-    s.dvel_prev = m.dvel;
-    s.v_n_prev = v_w;
-    s.lat_prev = s.lat;
-    s.h_prev = s.h;
-    s.dt_prev = dt;
+    s.push_history(m.dtheta, m.dvel, v_w, dt);
     s.q_ne = q_ne_new;
     s.q_bn = q_wn1 * q_bw_new;
     s.v_n = {mul_sub(p1.cos_wa, v_new.x, p1.sin_wa * v_new.y),

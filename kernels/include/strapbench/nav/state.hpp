@@ -55,6 +55,18 @@ struct NavState {
             quat_ne_from_geodetic(lat, lon)};
   }
 
+  /// The history update at the end of a step, before it writes the state at t_k: the last sample's
+  /// increments, the velocity at t_{k−1} (`v_n_now`: the wander kernel's is in its own frame), lat, h and
+  /// the update's interval. One place for the shift that every kernel with history does.
+  void push_history(const Vec3<T>& dtheta, const Vec3<T>& dvel, const Vec3<T>& v_n_now, const T& dt) {
+    dtheta_prev = dtheta;
+    dvel_prev = dvel;
+    v_n_prev = v_n_now;
+    lat_prev = lat;
+    h_prev = h;
+    dt_prev = dt;
+  }
+
   /// Calls f(T&) on every lane value, in a fixed order (the batch engine's structure-of-arrays layout).
   template <class F>
   void for_each_field(F&& f) {
