@@ -3,24 +3,16 @@
 #include <span>
 
 #include "strapbench/kernels/catalogue.hpp"
+#include "workload.hpp"
 
 namespace strapbench::bench {
 namespace {
-
-/// One scalar vehicle through kEpochs updates, flattened like the batch engine's pack loop so that both
-/// instantiations of the kernel are compiled alike (only libm's sin/cos stay calls).
-template <class K>
-STRAPBENCH_FLATTEN void scalar_vehicle(NavState<double>& s, const Increment<double>* in) {
-  constexpr int S = K::kSamples;
-  for (std::size_t e = 0; e < kEpochs; ++e)
-    K::template step<double>(s, std::span<const Increment<double>, S>(in + e * S, S));
-}
 
 template <class K>
 void run_scalar(NavState<double>* s, std::size_t n, const Increment<double>* in) {
   const std::size_t per = kEpochs * K::kSamples;
   for (std::size_t v = 0; v < n; ++v)
-    scalar_vehicle<K>(s[v], in + v * per);
+    scalar_vehicle<K, kEpochs>(s[v], in + v * per);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <span>
 
 #include "strapbench/convert/attitude.hpp"
+#include "strapbench/lane/lane.hpp"
 #include "strapbench/nav/increment.hpp"
 #include "strapbench/nav/state.hpp"
 
@@ -30,6 +31,17 @@ inline Increment<double> vehicle_increment(std::size_t i, std::size_t k) {
             Vec3<double>{1.0 * std::sin(t), 0.5, -9.6} * dt, dt};
   return {Vec3<double>{0.05, 0.3 * std::sin(w * t), 0.3 * std::cos(w * t)} * dt,
           Vec3<double>{2.0 * std::cos(w * t), 0.3 * std::sin(w * t), -9.81} * dt, dt};
+}
+
+/// One scalar vehicle through `Epochs` updates of kernel K, reading its samples from in[0, Epochs ·
+/// K::kSamples). Flattened like the batch engine's pack loop, so that the scalar and batch instantiations of
+/// the kernel are compiled alike (only libm's sin/cos stay calls) and the work gate counts the kernel as
+/// written, not whatever GCC's unit-wide inlining budget left as calls.
+template <class K, std::size_t Epochs>
+STRAPBENCH_FLATTEN void scalar_vehicle(NavState<double>& s, const Increment<double>* in) {
+  constexpr int S = K::kSamples;
+  for (std::size_t e = 0; e < Epochs; ++e)
+    K::template step<double>(s, std::span<const Increment<double>, S>(in + e * S, S));
 }
 
 }  // namespace strapbench::bench

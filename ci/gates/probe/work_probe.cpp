@@ -77,16 +77,6 @@ constexpr std::size_t kVehicles = 64, kEpochs = 16;
 using bench::vehicle_increment;  // the bench's workload
 using bench::vehicle_initial;
 
-/// One vehicle through the 16 epochs, flattened like the bench's scalar loop and the engine's pack loop: the
-/// count is then of the kernel as written, not of whatever GCC's unit-wide inlining budget left as calls
-/// (with one more kernel in this file, the seed's scalar step grew from 710 to 1156 instructions).
-template <class K>
-STRAPBENCH_FLATTEN void scalar_vehicle(NavState<double>& s, const Increment<double>* in) {
-  constexpr int S = K::kSamples;
-  for (std::size_t e = 0; e < kEpochs; ++e)
-    K::template step<double>(s, std::span<const Increment<double>, S>(in + e * S, S));
-}
-
 template <class K>
 double run_scalar(int repeat) {
   constexpr int S = K::kSamples;
@@ -99,7 +89,7 @@ double run_scalar(int repeat) {
   }
   for (int r = 0; r < repeat; ++r)
     for (std::size_t v = 0; v < kVehicles; ++v)
-      scalar_vehicle<K>(s[v], &in[v * kEpochs * S]);
+      bench::scalar_vehicle<K, kEpochs>(s[v], &in[v * kEpochs * S]);
   double sum = 0;
   for (const auto& x : s)
     sum += x.h;
