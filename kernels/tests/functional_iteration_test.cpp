@@ -124,8 +124,13 @@ double sculling_error(int per_period) {
 // M = 4 and M = 8 windows; their classical coning and sculling drifts fall as h^{M+2} (α = 0.1 rad; from
 // ΩT = 0.79 and 1.57 rad per update, where M = 8 is still above the rounding floor).
 struct FIter4 : FunctionalIteration<4, 9, 14, 3> {
-  static constexpr KernelInfo kInfo{"fiter4 (test only)", "",       "",   kConingOrder,
-                                    kScullingOrder,       kSamples, 0.876};
+  static constexpr KernelInfo kInfo{.name = "fiter4 (test only)",
+                                    .description = "",
+                                    .source = "",
+                                    .coning_order = kConingOrder,
+                                    .sculling_order = kScullingOrder,
+                                    .samples = kSamples,
+                                    .max_phi = 0.876};
 };
 
 TEST(FunctionalIteration, DeclaredConingAndScullingOrdersOnARateSweep) {

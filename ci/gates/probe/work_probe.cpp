@@ -35,8 +35,13 @@ namespace {
 /// it and averaged with the seed's: 706 flops against the seed's 644, 9.6% more (work_selftest.py).
 struct SelftestSeed {
   static constexpr int kSamples = 1;
-  static constexpr KernelInfo kInfo{"selftest-seed", "the seed (test-only)",   "ci/gates/tests", 4, 4,
-                                    kSamples,        SeedKernel::kInfo.max_phi};
+  static constexpr KernelInfo kInfo{.name = "selftest-seed",
+                                    .description = "the seed (test-only)",
+                                    .source = "ci/gates/tests",
+                                    .coning_order = 4,
+                                    .sculling_order = 4,
+                                    .samples = kSamples,
+                                    .max_phi = SeedKernel::kInfo.max_phi};
   template <class T>
   static void step(NavState<T>& s, std::span<const Increment<T>, kSamples> in) {
     SeedKernel::step(s, in);

@@ -155,38 +155,41 @@ struct FunctionalIteration {
 /// Window M = 8 samples (fit degree 7), K = 13 nodes, 14 attitude and 3 navigation passes.
 struct FIter8 : FunctionalIteration<8, 13, 14, 3> {
   static constexpr KernelInfo kInfo{
-      "fiter8",
-      "functional iteration: Chebyshev fit over 8 samples, Picard attitude, velocity and position",
-      "Wu, IEEE Trans. SP 67(15), 2019 (iNavFIter); Bai & Junkins 2012 (nodal Chebyshev-Picard)",
-      kConingOrder,
-      kScullingOrder,
-      kSamples,
-      validity::kPicard14};
+      .name = "fiter8",
+      .description =
+          "functional iteration: Chebyshev fit over 8 samples, Picard attitude, velocity and position",
+      .source = "Wu, IEEE Trans. SP 67(15), 2019 (iNavFIter); Bai & Junkins 2012 (nodal Chebyshev-Picard)",
+      .coning_order = kConingOrder,
+      .sculling_order = kScullingOrder,
+      .samples = kSamples,
+      .max_phi = validity::kPicard14};
 };
 
 /// Window M = 10 samples (fit degree 9), K = 15 nodes, 16 attitude and 3 navigation passes: the window that
 /// meets both of issue 16's targets at 100 Hz (kernels/README.md).
 struct FIter10 : FunctionalIteration<10, 15, 16, 3> {
   static constexpr KernelInfo kInfo{
-      "fiter10",
-      "functional iteration: Chebyshev fit over 10 samples, Picard attitude, velocity and position",
-      "Wu, IEEE Trans. SP 67(15), 2019 (iNavFIter); Bai & Junkins 2012 (nodal Chebyshev-Picard)",
-      kConingOrder,
-      kScullingOrder,
-      kSamples,
-      validity::kPicard16};
+      .name = "fiter10",
+      .description =
+          "functional iteration: Chebyshev fit over 10 samples, Picard attitude, velocity and position",
+      .source = "Wu, IEEE Trans. SP 67(15), 2019 (iNavFIter); Bai & Junkins 2012 (nodal Chebyshev-Picard)",
+      .coning_order = kConingOrder,
+      .sculling_order = kScullingOrder,
+      .samples = kSamples,
+      .max_phi = validity::kPicard16};
 };
 
 /// Window M = 16 samples (fit degree 15), K = 21 nodes, 18 attitude and 3 navigation passes.
 struct FIter16 : FunctionalIteration<16, 21, 18, 3> {
   static constexpr KernelInfo kInfo{
-      "fiter16",
-      "functional iteration: Chebyshev fit over 16 samples, Picard attitude, velocity and position",
-      "Wu, IEEE Trans. SP 67(15), 2019 (iNavFIter); Bai & Junkins 2012 (nodal Chebyshev-Picard)",
-      kConingOrder,
-      kScullingOrder,
-      kSamples,
-      validity::kPicard18};
+      .name = "fiter16",
+      .description =
+          "functional iteration: Chebyshev fit over 16 samples, Picard attitude, velocity and position",
+      .source = "Wu, IEEE Trans. SP 67(15), 2019 (iNavFIter); Bai & Junkins 2012 (nodal Chebyshev-Picard)",
+      .coning_order = kConingOrder,
+      .sculling_order = kScullingOrder,
+      .samples = kSamples,
+      .max_phi = validity::kPicard18};
 };
 
 }  // namespace strapbench

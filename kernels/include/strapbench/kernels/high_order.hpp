@@ -19,13 +19,13 @@ struct Taylor4
     : Composed<4, attitude::PolynomialTaylor<4, 20, Epoch::midpoint>,
                velocity::Algorithm<sculling::PolynomialTaylor<4, 20>, gravity::TwoPass>, position::Midpoint> {
   static constexpr KernelInfo kInfo{
-      "taylor4",
-      "4-sample polynomial fit + degree-20 Taylor series for attitude and velocity",
-      "Wu, IEEE Trans. AES 56(3), 2020 (iNavFIter), monomial basis; Miller, JGCD 6(4), 1983",
-      6,
-      6,
-      kSamples,
-      validity::kTaylor20};
+      .name = "taylor4",
+      .description = "4-sample polynomial fit + degree-20 Taylor series for attitude and velocity",
+      .source = "Wu, IEEE Trans. AES 56(3), 2020 (iNavFIter), monomial basis; Miller, JGCD 6(4), 1983",
+      .coning_order = 6,
+      .sculling_order = 6,
+      .samples = kSamples,
+      .max_phi = validity::kTaylor20};
   /// The engine copies each pack's block of increments to the stack before its epochs
   /// (batch/vehicle_batch.hpp): reading them straight from memory, this step ran at 0.84-0.87 of its
   /// N = 4096 speed at N = 10^6; staged, 0.92-0.95 (bench/README, "`taylor4` at N = 10^6").

@@ -20,40 +20,44 @@ inline constexpr std::string_view kMultiSampleSource =
     "Ignagni, JGCD 13(2), 1990 (coning); Savage, JGCD 21(1-2), 1998 (sculling, mid-point terms)";
 
 struct Quat2 : QuatMultiSample<2> {
-  static constexpr KernelInfo kInfo{"quat2",
-                                    "2-sample quaternion, 2-sample sculling, two-pass mid-point",
-                                    kMultiSampleSource,
-                                    4,
-                                    4,
-                                    kSamples,
-                                    validity::kRotationHalf};
+  static constexpr KernelInfo kInfo{
+      .name = "quat2",
+      .description = "2-sample quaternion, 2-sample sculling, two-pass mid-point",
+      .source = kMultiSampleSource,
+      .coning_order = 4,
+      .sculling_order = 4,
+      .samples = kSamples,
+      .max_phi = validity::kRotationHalf};
 };
 struct Quat3 : QuatMultiSample<3> {
-  static constexpr KernelInfo kInfo{"quat3",
-                                    "3-sample quaternion, 3-sample sculling, two-pass mid-point",
-                                    kMultiSampleSource,
-                                    6,
-                                    6,
-                                    kSamples,
-                                    validity::kRotationHalf};
+  static constexpr KernelInfo kInfo{
+      .name = "quat3",
+      .description = "3-sample quaternion, 3-sample sculling, two-pass mid-point",
+      .source = kMultiSampleSource,
+      .coning_order = 6,
+      .sculling_order = 6,
+      .samples = kSamples,
+      .max_phi = validity::kRotationHalf};
 };
 struct Quat4 : QuatMultiSample<4> {
-  static constexpr KernelInfo kInfo{"quat4",
-                                    "4-sample quaternion, 4-sample sculling, two-pass mid-point",
-                                    kMultiSampleSource,
-                                    8,
-                                    8,
-                                    kSamples,
-                                    validity::kRotationHalf};
+  static constexpr KernelInfo kInfo{
+      .name = "quat4",
+      .description = "4-sample quaternion, 4-sample sculling, two-pass mid-point",
+      .source = kMultiSampleSource,
+      .coning_order = 8,
+      .sculling_order = 8,
+      .samples = kSamples,
+      .max_phi = validity::kRotationHalf};
 };
 struct Quat5 : QuatMultiSample<5> {
-  static constexpr KernelInfo kInfo{"quat5",
-                                    "5-sample quaternion, 5-sample sculling, two-pass mid-point",
-                                    kMultiSampleSource,
-                                    10,
-                                    10,
-                                    kSamples,
-                                    validity::kRotationHalf};
+  static constexpr KernelInfo kInfo{
+      .name = "quat5",
+      .description = "5-sample quaternion, 5-sample sculling, two-pass mid-point",
+      .source = kMultiSampleSource,
+      .coning_order = 10,
+      .sculling_order = 10,
+      .samples = kSamples,
+      .max_phi = validity::kRotationHalf};
 };
 // The same coning with the velocity algorithm of velocity/second_order_sculling.hpp: the exact rotation term
 // on the update's totals and the second-order terms accumulated sample by sample, so that the velocity error
@@ -69,67 +73,73 @@ inline constexpr std::string_view kRot2Source =
     "second-order terms at the sample rate); Ignagni, Navigation 45(2), 1998 (N-sample sculling)";
 
 struct Quat2Rot2 : QuatMultiSampleRot2<2> {
-  static constexpr KernelInfo kInfo{"quat2-rot2",
-                                    "quat2, exact rotation term, sculling and 2nd-order terms per sample",
-                                    kRot2Source,
-                                    4,
-                                    4,
-                                    kSamples,
-                                    validity::kCrossProductConing};
+  static constexpr KernelInfo kInfo{
+      .name = "quat2-rot2",
+      .description = "quat2, exact rotation term, sculling and 2nd-order terms per sample",
+      .source = kRot2Source,
+      .coning_order = 4,
+      .sculling_order = 4,
+      .samples = kSamples,
+      .max_phi = validity::kCrossProductConing};
 };
 struct Quat3Rot2 : QuatMultiSampleRot2<3> {
-  static constexpr KernelInfo kInfo{"quat3-rot2",
-                                    "quat3, exact rotation term, sculling and 2nd-order terms per sample",
-                                    kRot2Source,
-                                    6,
-                                    4,
-                                    kSamples,
-                                    validity::kCrossProductConing};
+  static constexpr KernelInfo kInfo{
+      .name = "quat3-rot2",
+      .description = "quat3, exact rotation term, sculling and 2nd-order terms per sample",
+      .source = kRot2Source,
+      .coning_order = 6,
+      .sculling_order = 4,
+      .samples = kSamples,
+      .max_phi = validity::kCrossProductConing};
 };
 struct Quat4Rot2 : QuatMultiSampleRot2<4> {
-  static constexpr KernelInfo kInfo{"quat4-rot2",
-                                    "quat4, exact rotation term, sculling and 2nd-order terms per sample",
-                                    kRot2Source,
-                                    8,
-                                    4,
-                                    kSamples,
-                                    validity::kCrossProductConing};
+  static constexpr KernelInfo kInfo{
+      .name = "quat4-rot2",
+      .description = "quat4, exact rotation term, sculling and 2nd-order terms per sample",
+      .source = kRot2Source,
+      .coning_order = 8,
+      .sculling_order = 4,
+      .samples = kSamples,
+      .max_phi = validity::kCrossProductConing};
 };
 struct Quat5Rot2 : QuatMultiSampleRot2<5> {
-  static constexpr KernelInfo kInfo{"quat5-rot2",
-                                    "quat5, exact rotation term, sculling and 2nd-order terms per sample",
-                                    kRot2Source,
-                                    10,
-                                    4,
-                                    kSamples,
-                                    validity::kCrossProductConing};
+  static constexpr KernelInfo kInfo{
+      .name = "quat5-rot2",
+      .description = "quat5, exact rotation term, sculling and 2nd-order terms per sample",
+      .source = kRot2Source,
+      .coning_order = 10,
+      .sculling_order = 4,
+      .samples = kSamples,
+      .max_phi = validity::kCrossProductConing};
 };
 struct Quat2Series2 : QuatMultiSample<2, rotvec::Series2> {
-  static constexpr KernelInfo kInfo{"quat2-series2",
-                                    "quat2 with the 2nd-order quaternion series (embedded style)",
-                                    kMultiSampleSource,
-                                    4,
-                                    4,
-                                    kSamples,
-                                    validity::least(validity::kRotationHalf, validity::kQuatSeries2)};
+  static constexpr KernelInfo kInfo{
+      .name = "quat2-series2",
+      .description = "quat2 with the 2nd-order quaternion series (embedded style)",
+      .source = kMultiSampleSource,
+      .coning_order = 4,
+      .sculling_order = 4,
+      .samples = kSamples,
+      .max_phi = validity::least(validity::kRotationHalf, validity::kQuatSeries2)};
 };
 struct Quat4Series4 : QuatMultiSample<4, rotvec::Series4> {
-  static constexpr KernelInfo kInfo{"quat4-series4",
-                                    "quat4 with the 4th-order quaternion series (embedded style)",
-                                    kMultiSampleSource,
-                                    8,
-                                    8,
-                                    kSamples,
-                                    validity::least(validity::kRotationHalf, validity::kQuatSeries4)};
+  static constexpr KernelInfo kInfo{
+      .name = "quat4-series4",
+      .description = "quat4 with the 4th-order quaternion series (embedded style)",
+      .source = kMultiSampleSource,
+      .coning_order = 8,
+      .sculling_order = 8,
+      .samples = kSamples,
+      .max_phi = validity::least(validity::kRotationHalf, validity::kQuatSeries4)};
 };
 struct Quat2Qne : QuatMultiSample<2, rotvec::Exact, position::NeQuaternion> {
-  static constexpr KernelInfo kInfo{"quat2-qne",
-                                    "quat2 with the pole-safe position quaternion q_ne",
-                                    kMultiSampleSource,
-                                    4,
-                                    4,
-                                    kSamples,
-                                    validity::kRotationHalf};
+  static constexpr KernelInfo kInfo{.name = "quat2-qne",
+                                    .description = "quat2 with the pole-safe position quaternion q_ne",
+                                    .source = kMultiSampleSource,
+                                    .coning_order = 4,
+                                    .sculling_order = 4,
+                                    .samples = kSamples,
+                                    .max_phi = validity::kRotationHalf};
 };
 
 }  // namespace strapbench

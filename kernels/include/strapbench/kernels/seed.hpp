@@ -24,13 +24,14 @@ namespace strapbench {
 struct SeedKernel {
   static constexpr int kSamples = 1;  ///< raw IMU samples consumed per navigation update
   static constexpr KernelInfo kInfo{
-      "seed",
-      "the course notes' step: 1+prev coning & sculling, mid-point gravity/Coriolis, mid-point position",
-      "NOTES.md sections 4-6 (course notes on strapdown INS, with errata)",
-      4,
-      4,
-      kSamples,
-      validity::kRotationHalf};
+      .name = "seed",
+      .description =
+          "the course notes' step: 1+prev coning & sculling, mid-point gravity/Coriolis, mid-point position",
+      .source = "NOTES.md sections 4-6 (course notes on strapdown INS, with errata)",
+      .coning_order = 4,
+      .sculling_order = 4,
+      .samples = kSamples,
+      .max_phi = validity::kRotationHalf};
 
   template <class T>
   static void step(NavState<T>& s, std::span<const Increment<T>, kSamples> in) {

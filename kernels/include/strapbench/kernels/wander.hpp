@@ -124,14 +124,16 @@ struct SeedWander {
   using attitude_type = attitude::Quaternion<coning::OnePlusPrevious, rotvec::Exact, Epoch::midpoint>;
   using velocity_type = velocity::Algorithm<sculling::OnePlusPrevious<>, gravity::ExtrapolatedMid>;
   static constexpr KernelInfo kInfo{
-      "seed-wander",
-      "seed in the wander-azimuth frame (q_bw, v_w, q_ne, no tan or 1/cos phi): pole-safe",
-      "Savage, Strapdown Analytics ch. 4-5 and JGCD 21(2), 1998; Titterton & Weston 2004 3.7; NOTES.md 4-6",
-      4,
-      4,
-      kSamples,
-      validity::kRotationHalf,
-      0.0};  // pole-safe
+      .name = "seed-wander",
+      .description = "seed in the wander-azimuth frame (q_bw, v_w, q_ne, no tan or 1/cos phi): pole-safe",
+      .source =
+          "Savage, Strapdown Analytics ch. 4-5 and JGCD 21(2), 1998; Titterton & Weston 2004 3.7; NOTES.md "
+          "4-6",
+      .coning_order = 4,
+      .sculling_order = 4,
+      .samples = kSamples,
+      .max_phi = validity::kRotationHalf,
+      .pole_distance_m = 0.0};  // pole-safe
 
   template <class T>
   static void step(NavState<T>& s, std::span<const Increment<T>, kSamples> in) {
