@@ -20,7 +20,8 @@ struct ImuRecord {
 };
 /// Columns of the file; a record is these doubles, in this order (read and written as one block).
 constexpr std::size_t kImuColumns = 7;
-static_assert(sizeof(ImuRecord) == kImuColumns * sizeof(double));
+static_assert(sizeof(ImuRecord) == kImuColumns * sizeof(double),
+              "a record is read and written as one block of kImuColumns doubles: no padding");
 
 struct ImuReadOptions {
   double t0;             ///< time of the initial state: the first interval is (t0, t_1]

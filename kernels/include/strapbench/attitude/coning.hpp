@@ -55,7 +55,7 @@ inline constexpr double kMultiSample[6][4] = {{},
 /// same expansion; kernels/tests/coning_test.cpp measures all of them): order 2N in the sample interval.
 template <int N>
 struct MultiSample {
-  static_assert(N >= 2 && N <= 5);
+  static_assert(N >= 2 && N <= 5, "multi-sample coning coefficients are tabulated for 2 to 5 samples");
   static constexpr int kOrder = 2 * N;
   template <class T, std::size_t M>
   static Vec3<T> rotation_vector(const NavState<T>& /*s*/, std::span<const Increment<T>, M> in) {

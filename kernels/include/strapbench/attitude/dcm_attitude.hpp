@@ -20,7 +20,7 @@ namespace strapbench::attitude {
 
 template <class Coning, class E = dcm::Rodrigues, int Period = 1, Epoch Z = Epoch::previous>
 struct Dcm {
-  static_assert(Period >= 0);
+  static_assert(Period >= 0, "re-orthonormalization period in updates: 0 (never) or positive");
   static constexpr Epoch kZeta = Z;
   static constexpr int kConingOrder = Coning::kOrder;
   static constexpr int kPeriod = Period;

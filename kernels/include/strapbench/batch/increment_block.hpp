@@ -48,7 +48,8 @@ class IncrementBlock {
 
   /// Sample k (k < samples()) of one vehicle.
   void set(std::size_t vehicle, std::size_t k, const Increment<double>& in) {
-    assert(!shared_ && vehicle < vehicles_ && k < samples());
+    assert(!shared_ && vehicle < vehicles_ && k < samples() &&
+           "set: a per-vehicle block (set_all for a shared one), vehicle and sample in range");
     store_lane(in, at(vehicle / kPack, k) + vehicle % kPack, kPack);
   }
   Increment<double> get(std::size_t vehicle, std::size_t k) const {
@@ -84,7 +85,7 @@ class IncrementBlock {
         fields_(field_count<Increment<double>>()),
         shared_(shared),
         data_(stored_packs() * epochs * std::size_t(samples_per_epoch) * std::size_t(fields_) * kPack) {
-    assert(samples_per_epoch >= 1);
+    assert(samples_per_epoch >= 1 && "an epoch takes at least one sample");
     const Increment<double> rest = resting_increment();
     for (std::size_t p = 0; p < stored_packs(); ++p)
       for (std::size_t k = 0; k < samples(); ++k)

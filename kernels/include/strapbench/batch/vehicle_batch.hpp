@@ -113,7 +113,7 @@ class VehicleBatch {
   }
 
   NavState<double> state(std::size_t i) const {
-    assert(i < n_);
+    assert(i < n_ && "state(i): vehicle index past the batch");
     NavState<double> s;
     load_lane(s, states_.data() + i, stride_);
     return s;
@@ -126,7 +126,7 @@ class VehicleBatch {
   }
   /// Replaces one vehicle's state, and its non-finite record with whether this state is finite.
   void set_state(std::size_t i, const NavState<double>& s) {
-    assert(i < n_);
+    assert(i < n_ && "set_state(i): vehicle index past the batch");
     store_lane(s, states_.data() + i, stride_);
     poison()[i] = nonfinite_word(s);
   }
@@ -293,7 +293,9 @@ void VehicleBatch<K>::advance_packs(std::size_t first, std::size_t last, const I
 
 template <class K>
 void VehicleBatch<K>::advance(const IncrementBlock& in, std::size_t first_epoch, std::size_t epochs) {
-  assert(in.vehicles() == n_ && in.samples_per_epoch() == kSamples && first_epoch + epochs <= in.epochs());
+  assert(in.vehicles() == n_ && in.samples_per_epoch() == kSamples && first_epoch + epochs <= in.epochs() &&
+         "advance: the block must hold this batch's vehicles, the kernel's samples per epoch and the epochs "
+         "asked for");
   const std::size_t np = packs();
   const int threads = thread_count();
   if (threads == 1) {  // no parallel region at all: even a team of one costs a microsecond or two

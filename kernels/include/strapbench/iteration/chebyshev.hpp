@@ -79,7 +79,9 @@ struct Tables {
 
 template <int M, int K>
 constexpr Tables<M, K> make_tables() {
-  static_assert(M >= 2 && K >= M && K % 2 == 1 && K <= 32);
+  static_assert(
+      M >= 2 && K >= M && K % 2 == 1 && K <= 32,
+      "at least 2 samples, at least as many nodes, an odd node count (the mid-point is a node), at most 32");
   Tables<M, K> t{};
   // Cell-integral matrix A_ik = ∫_{cell i} T_k(2τ − 1) dτ, k < M.
   R A[M][M] = {};

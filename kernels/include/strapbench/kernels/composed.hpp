@@ -22,7 +22,7 @@ namespace strapbench {
 
 template <int N, class Attitude, class Velocity, class Position>
 struct Composed {
-  static_assert(N >= 1);
+  static_assert(N >= 1, "a navigation update takes at least one sample");
   static constexpr int kSamples = N;
   using attitude_type = Attitude;
   using velocity_type = Velocity;

@@ -62,7 +62,7 @@ struct OnePlusPrevious {
 /// term over the whole update. Classical sculling error ρ_N A B (ΩT)^{2N} with the coning ρ_N: order 2N.
 template <int N, class Rot = rotation::FirstOrder>
 struct MultiSample {
-  static_assert(N >= 2 && N <= 5);
+  static_assert(N >= 2 && N <= 5, "multi-sample sculling uses the coning coefficients: 2 to 5 samples");
   static constexpr int kOrder = 2 * N;
   template <class T, std::size_t M>
   static Vec3<T> body_dv(const NavState<T>& /*s*/, std::span<const Increment<T>, M> in) {

@@ -38,7 +38,7 @@ namespace strapbench::sculling {
 /// update); otherwise the N-sample compressed form (Σ k_i Δθ_i) × Δv_N + (Σ k_i Δv_i) × Δθ_N.
 template <int N, bool kRecursive = true>
 struct SecondOrder {
-  static_assert(N >= 2 && N <= 5);
+  static_assert(N >= 2 && N <= 5, "the N-sample form uses the coning coefficients: 2 to 5 samples");
   /// Classical sculling: A B (Ωh)⁴/60 in the sample interval (recursive), or ρ_N A B (ΩT)^{2N} (N-sample).
   static constexpr int kOrder = kRecursive ? 4 : 2 * N;
 

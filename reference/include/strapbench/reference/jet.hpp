@@ -96,7 +96,7 @@ inline Real value(Real x) {
 
 template <class T, int N>
 struct Jet {
-  static_assert(N >= 0);
+  static_assert(N >= 0, "a jet's order N is the number of derivatives carried: not negative");
   T c[N + 1]{};
 
   Jet() = default;

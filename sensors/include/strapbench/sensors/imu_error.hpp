@@ -218,7 +218,7 @@ class NoiseChunk {
 
  public:
   void draw(const VehicleKey<U>& key, const ImuErrorCoefficients& c, std::uint32_t k0, std::size_t n) {
-    assert(n <= MaxSamples);
+    assert(n <= MaxSamples && "draw: more samples than the chunk holds");
     k0_ = k0;
     white_ = c.white_noise;  // the grade: the same for every lane
     std::size_t b = 0;
@@ -277,7 +277,7 @@ class NoiseChunk {
   // last), two blocks each; the Gauss–Markov updates two blocks each.
   static constexpr std::size_t kMaxBlocks =
       3 * (MaxSamples / 2) + 4 + 2 * (MaxSamples / kGaussMarkovEvery + 1);
-  static_assert(kMaxBlocks < 256);
+  static_assert(kMaxBlocks < 256, "block indices are stored as uint8_t");
   std::uint32_t k0_ = 0;
   bool white_ = false;
   std::size_t gm_first_ = 0;

@@ -121,7 +121,8 @@ inline xsimd::batch<float, A> int_to_float(const xsimd::batch<std::int32_t, A>& 
 /// term < 2e-9 relative: under float rounding), ln 2 in fdlibm's two float parts.
 template <int Scale, class F>
 inline F scaled_log_unit_float(const F& u) {
-  static_assert(Scale == 1 || Scale == -2);
+  static_assert(Scale == 1 || Scale == -2,
+                "Scale must be a power of two that scales every rounding exactly: 1 or -2");
   constexpr std::uint32_t kSqrtHalfBits = 0x3F3504F4u;  // the float above √½ = 0x1.6a09e6p-1 (0x3F3504F3)
   const auto x = detail::as_signed(detail::float_to_bits(u)) - std::int32_t(kSqrtHalfBits);
   using I = std::remove_cv_t<decltype(x)>;

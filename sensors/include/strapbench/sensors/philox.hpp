@@ -135,7 +135,8 @@ class VehicleKey {
   /// Block (sample, stream) of this key's vehicles: Philox4x32-kPhiloxRounds of (sample, stream, vehicle),
   /// each word in the lower half of its lane; the upper halves are unspecified (what `normals4` reads).
   PhiloxBlock<U> block_low_words(std::uint32_t sample, std::uint32_t stream) const {
-    static_assert(kPhiloxRounds > 1);
+    static_assert(kPhiloxRounds > 1,
+                  "the first round is computed apart from the loop of the others: at least two rounds");
     const std::uint64_t p0 = std::uint64_t(sample) * kPhiloxM0;  // the round's other product: scalar
     // After round 1: (hi(p1) ^ stream ^ k0, p1, hi(p0) ^ vehicle_hi ^ k1, p0), read in their lower halves.
     const PhiloxBlock<U> c{hi_p1_k0_ ^ U(std::uint64_t(stream)), p1_, hi_k1_ ^ U(p0 >> 32), U(p0)};
