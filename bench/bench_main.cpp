@@ -360,7 +360,7 @@ void bm_fork_join(benchmark::State& st, int threads) {
 /// Updates per MonteCarloBatch::advance call: what `strapbench montecarlo` runs between two outputs at its
 /// defaults (--every 1 s at --rate 100 Hz). Each call streams every vehicle's navigation and error state
 /// (70 doubles) through memory once, so the call length is part of the workload: at kEpochs (16) updates
-/// per call that traffic alone cost the Monte Carlo ~20% of its rate (montecarlo/README.md).
+/// per call that traffic alone would cost the Monte Carlo a large share of its rate (montecarlo/README.md).
 constexpr std::size_t kMcUpdatesPerCall = 100;
 
 /// The Monte Carlo workload (issue 15): N vehicles on one shared stream of exact increments, each with its

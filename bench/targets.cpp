@@ -17,8 +17,8 @@ constexpr const char* kMcTactical = "montecarlo/seed/tactical/N:10000/threads:1"
 
 /// The large-N check times the kernels of up to five samples per update. The functional-iteration kernels
 /// (8-16 samples) are left out: at N = 10^6 their block of 16 epochs' increments is 7-14 GB, and with
-/// 36-104 kflop per update (75-111 flop per byte the engine moves, against the ~2.7 flop/B of the Zen 5's
-/// FMA peak over its triad bandwidth, 113 GFLOP/s and 42 GB/s per core) they are compute-bound at any N.
+/// 36-104 kflop per update (75-111 flop per byte the engine moves, far above a core's FMA peak over its
+/// triad bandwidth, both measured by bench/limits.hpp) they are compute-bound at any N.
 constexpr int kLargeNMaxSamples = 5;
 
 std::string batch_name(const std::string& kernel, const char* n) {
@@ -26,7 +26,7 @@ std::string batch_name(const std::string& kernel, const char* n) {
 }
 
 /// The OpenMP wait policy the two-thread figure was taken under: it sets what a fork costs (a passive
-/// worker wakes ~16 us after the fork on the 2-core Zen 5 VM, against ~330 us of work per thread).
+/// worker wakes late after the fork, a visible share of the work per thread; bench/README.md, "Threads").
 std::string wait_policy() {
   std::string out;
   for (const char* var : {"OMP_WAIT_POLICY", "GOMP_SPINCOUNT"})

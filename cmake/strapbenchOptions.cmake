@@ -17,9 +17,9 @@ target_compile_options(strapbench_options INTERFACE -ffp-contract=off
                                                     $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>)
 # GCC's first instruction scheduling pass (before register allocation; off by default on x86) with its
 # register-pressure model, for the translation units that run the batch engine: a pack-step is a few hundred
-# SIMD operations, many independent, more than the out-of-order window holds; scheduled, the seed's engine
-# ran 1.02-1.04x as fast (N = 4096, one thread, 2-core AMD EPYC Zen 5; bench/README.md, "Build flags").
-# Not on every target: the scalar and Eigen baselines' loops ran ~8% slower with it (bench/baselines.cpp).
+# SIMD operations, many independent, more than the out-of-order window holds, and scheduled the engine runs
+# faster (bench/README.md, "Build flags", has the figures). Not on every target: the scalar and Eigen
+# baselines' loops run slower with it (bench/baselines.cpp).
 # Scheduling reorders, it does not change a value: strapbench_golden and kernels_batch_test carry it too.
 # Applied per source file: set_source_files_properties(f PROPERTIES COMPILE_OPTIONS "${STRAPBENCH_ENGINE_SCHED_FLAGS}").
 set(STRAPBENCH_ENGINE_SCHED_FLAGS "$<$<CXX_COMPILER_ID:GNU>:-fschedule-insns;-fsched-pressure>")

@@ -28,8 +28,8 @@ inline constexpr std::size_t kPack = kLanes<Batch>;
 inline constexpr std::size_t kAlignBytes = 64;
 
 /// Arrays this large are aligned to, and asked to live on, 2 MiB transparent huge pages: a pack's 37 state
-/// rows lie on 37 pages and the increments stream through a new 4 KiB page every half pack. Measured, the
-/// engine alone, seed, N = 10^6, vehicle-major: 50-64 M vehicle-steps/s with, 49-55 without.
+/// rows lie on 37 pages and the increments stream through a new 4 KiB page every half pack, and huge pages
+/// spare the TLB those misses (bench/README.md, "The C++ interface").
 inline constexpr std::size_t kHugePageBytes = std::size_t(2) << 20;
 inline constexpr std::size_t kHugeArrayBytes = 2 * kHugePageBytes;
 
@@ -85,7 +85,7 @@ inline std::size_t packs_for(std::size_t vehicles) {
 /// Row stride [doubles] for `vehicles` lanes: whole packs and whole cache lines, and an odd number of lines,
 /// so that the rows of one pack fall into distinct L1 and L2 sets. With a stride of 4 KiB times anything,
 /// all 37 rows share one 12-way L1 set; N = 10^6 (8 MB rows, 512 B mod 4 KiB) packs them into 8 sets and
-/// the pack-ahead prefetches then evict the rows in use (measured: 0.6 of the N = 4096 rate).
+/// the pack-ahead prefetches then evict the rows in use.
 inline std::size_t row_stride(std::size_t vehicles) {
   constexpr std::size_t kLine = 64 / sizeof(double);
   constexpr std::size_t kUnit = kPack > kLine ? kPack : kLine;
@@ -122,7 +122,7 @@ inline void store_lane(S s, double* base, std::size_t stride) {
 /// records non-finite vehicles without a branch or a mask extraction. (A sum of finite values overflows
 /// only beyond 1e307, where a navigation state or IMU sample is meaningless anyway.)
 /// Summed into 8 partial sums, not one chain: a serial chain of 37 adds after the last state value would
-/// hold retirement for ~110 cycles while the next step fills the reorder buffer.
+/// hold retirement while the next step fills the reorder buffer.
 template <class... S>
 inline Batch nonfinite_probe(S&... s) {
   std::array<Batch, 8> acc;

@@ -43,8 +43,8 @@ enum class Order { epoch_major, vehicle_major };
 struct BatchOptions {
   /// OpenMP threads across packs; 0: the OpenMP default (OMP_NUM_THREADS or all cores).
   int threads = 0;
-  /// Fewer packs than this per thread run on one thread: a fork/join costs microseconds, a pack-step about
-  /// 0.15 µs, so tiny batches are faster alone (and the results are the same either way).
+  /// Fewer packs than this per thread run on one thread: a fork/join costs more than many pack-steps, so tiny
+  /// batches are faster alone (and the results are the same either way).
   int min_packs_per_thread = 16;
   /// How packs are shared out. 0 (or less): each thread first takes one contiguous share of all but a
   /// sixteenth of the packs, then the rest goes guided, each grab half the asking thread's share of what
@@ -156,15 +156,13 @@ class VehicleBatch {
 
   /// Advances packs [first, last) through `epochs` updates from epoch `first_epoch` on, one pack at a time
   /// (its state in L1 over the epochs). This is what each thread runs on its share.
-  /// One pack, not two side by side: two paid (72 vs 56 M vehicle-steps/s, the engine alone at N = 64) only
-  /// while every step ended in a 37-add non-finite probe and Horner-deep polynomials; since the probe moved
-  /// to block ends and the polynomials to Estrin's scheme, one pack is faster, measured in alternating rounds
-  /// in one process (seed, one thread, the bench workload): 1.03-1.05x at N = 64 to 4096, 1.13-1.22x at
-  /// N = 10^6 (with half the prefetches in flight at a pack change, presumably why); three or four packs
-  /// 0.90-1.08x of two.
+  /// One pack, not two side by side: two paid only while every step ended in a non-finite probe of every
+  /// field and Horner-deep polynomials; since the probe moved to block ends and the polynomials to Estrin's
+  /// scheme, one pack is faster at every N, most at N = 10^6, where a pack change has fewer prefetches in
+  /// flight (bench/README.md, "The C++ interface").
   /// Flattened: GCC's inliner otherwise leaves the kernel's helpers as calls that pass every lane value
-  /// through the stack (2-3x slower). A range rather than one pack per call, because the flattened body
-  /// starts by materialising its constants (a few hundred cycles): paid once per range.
+  /// through the stack. A range rather than one pack per call, because the flattened body starts by
+  /// materialising its constants: paid once per range.
   STRAPBENCH_FLATTEN void advance_packs(std::size_t first, std::size_t last, const IncrementBlock& in,
                                         std::size_t first_epoch, std::size_t epochs);
 
@@ -222,25 +220,21 @@ void VehicleBatch<K>::advance_packs(std::size_t first, std::size_t last, const I
   // A run over the whole block (vehicle-major) reads its packs' increments as one stream: pack p's last
   // sample is followed in memory by pack p + 1's first. Each epoch asks for the one kStream epochs on,
   // across pack boundaries, so the requests in flight stay few and even; the next pack's state rows are
-  // asked for at each pack's start. Against the burst this replaced (the rows and also the next pack's
-  // first 4 epochs of increments at each pack's start, then 2 epochs ahead within the pack: 38 + 112
-  // requests at once for quat4), one thread, the bench workload, old and new engine interleaved in one
-  // process (medians of 3-15 rounds): N = 10^6 quat4 1.165x, dcm4-exact 1.134x, seed 1.048x; N = 4096
-  // quat4 1.018x, seed 1.001-1.008x (two threads 0.986-0.994x). Reading the block alone ran at 35-42 GB/s
-  // against the kernels' 5-13 GB/s: the prefetch's timing, not the bandwidth, was what cost. Spreading
-  // the rows over the epochs too gained <= 1.5% at N = 10^6 and cost the seed 1.6-1.9% at N = 4096; four
-  // epochs ahead instead of two gave the same within 1%.
+  // asked for at each pack's start. It replaced a burst (the rows and also the next pack's first 4 epochs
+  // of increments at each pack's start, then 2 epochs ahead within the pack: over a hundred requests at
+  // once for quat4) whose timing, not the memory bandwidth, was what cost the four- and five-sample kernels
+  // at large N (bench/README.md, "The C++ interface"). Spreading the rows over the epochs too, or asking
+  // four epochs ahead instead of two, gained nothing that held at both N = 4096 and N = 10^6.
   // Other runs (a step, or a part of the block) keep the burst and stream within each pack only: their
   // packs' increments are not contiguous, and a step has one epoch to spread over.
   constexpr std::size_t kAhead = 4, kStream = 2;
   // A staged kernel copies each pack's increments, kStageDoubles (32 KiB) at a time, into `stage` and
   // reads them from there, with no prefetch of them at all: `taylor4`'s step reading its block straight
-  // from memory lost ~140 ns per pack-step at N = 262144 (9.3 against 11.1 M/s from an L1-resident pack),
-  // whatever the prefetch scheme, and its staged copy runs 10.2 (bench/README, "`taylor4` at N = 10^6").
-  // The copy's loads are many and independent, so its misses overlap; the step's own were not hidden.
-  // A lighter step cannot pay for the copy (quat4 staged: 54 against 64 M/s at N = 4096), hence the
-  // kernel's choice. One epoch (a step) is not staged: its copy has no more misses to overlap than the
-  // step's own loads (taylor4 0.93x at N = 10^6).
+  // from memory ran slower than from an L1-resident pack whatever the prefetch scheme, and its staged copy
+  // recovers most of that (bench/README.md, "`taylor4` at N = 10⁶"). The copy's loads are many and
+  // independent, so their misses overlap; the step's own were not hidden. A lighter step cannot pay for
+  // the copy, hence the kernel's choice. One epoch (a step) is not staged: its copy has no more misses to
+  // overlap than the step's own loads.
   constexpr bool kStage = stages_increments<K>();
   constexpr std::size_t kStageDoubles = 4096;
   const bool staged = kStage && !in.is_shared() && epochs > 1 && epoch_doubles <= kStageDoubles;
@@ -307,18 +301,13 @@ void VehicleBatch<K>::advance(const IncrementBlock& in, std::size_t first_epoch,
   // with equal static ranges the slowest core sets the time.
   if (opt_.chunks_per_thread <= 0) {
     // A share each of all but a reserve of np / 16 packs, then guided over the reserve: each grab half the
-    // asking thread's share of what remains, down to a pack, so no thread waits long at the end. A grab
-    // costs ~1-2 us (a contended atomic, the body's constants, a range's first pack not prefetched), so
-    // their number is what the schedule sets: guided from the start makes 23 grabs at N = 4096 (512 packs,
-    // two threads) and 15 at N = 512, this 15 and 6.
-    // The reserve absorbs a thread that starts late (a passive worker wakes ~16 us after the fork, ~5% of
-    // a 16-epoch run at N = 4096) or runs slow, up to about a sixteenth of the work; a core slowed more
-    // than that over a whole call sets the time (guided from the start would rebalance it; so does
-    // chunks_per_thread = k, at k grabs per thread).
-    // Against guided from the start, 2 threads, vehicle-major, alternating calls in one process (medians
-    // of 300 x 3), 2-core AMD EPYC (Zen 5): seed N = 4096 1.019-1.025x (two threads 1.99-2.01x one,
-    // against 1.94-1.98x), quat4 1.014-1.02x, seed N = 512 1.12-1.13x, N = 10^6 1.005-1.008x; with
-    // OMP_WAIT_POLICY=passive seed N = 4096 1.04-1.07x, N = 512 1.17-1.2x.
+    // asking thread's share of what remains, down to a pack, so no thread waits long at the end. Each grab
+    // costs (a contended atomic, the body's constants, a range's first pack not prefetched), so their
+    // number is what the schedule sets, and this one makes fewer than guided from the start.
+    // The reserve absorbs a thread that starts late (a passive worker wakes well after the fork) or runs
+    // slow, up to about a sixteenth of the work; a core slowed more than that over a whole call sets the
+    // time (guided from the start would rebalance it; so does chunks_per_thread = k, at k grabs per
+    // thread). The comparison with guided from the start: bench/README.md, "Threads: what to set".
     const std::size_t reserve = np / 16, T = std::size_t(threads);
     const std::size_t share = std::max<std::size_t>(1, (np - reserve) / T);
     std::atomic<std::size_t> next{0};

@@ -27,8 +27,9 @@ struct Taylor4
       .samples = kSamples,
       .max_phi = validity::kTaylor20};
   /// The engine copies each pack's block of increments to the stack before its epochs
-  /// (batch/vehicle_batch.hpp): reading them straight from memory, this step ran at 0.84-0.87 of its
-  /// N = 4096 speed at N = 10^6; staged, 0.92-0.95 (bench/README, "`taylor4` at N = 10^6").
+  /// (batch/vehicle_batch.hpp): read straight from memory, this step's own loads miss at N = 10^6 whatever
+  /// the prefetch, and the copy's many independent loads overlap their misses (bench/README.md, "`taylor4`
+  /// at N = 10⁶").
   static constexpr bool kStageIncrements = true;
 };
 

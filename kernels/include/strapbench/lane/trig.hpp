@@ -43,8 +43,7 @@ inline constexpr double kC1 = 4.16666666666666019037e-02, kC2 = -1.3888888888874
 
 /// Σ c_k u^k by Estrin's scheme: pairs c_{2i} + c_{2i+1} u, then pairs of pairs with u², u⁴, … Same work as
 /// Horner's rule give or take a few products, but log₂ L fused steps deep instead of L, and a strapdown step
-/// is latency-bound (Knuth, TAOCP vol. 2, §4.6.4). Measured, the engine alone, seed, N = 64: 74-78 vs 50-71
-/// M vehicle-steps/s with Horner's rule in the series quaternion.
+/// is latency-bound (Knuth, TAOCP vol. 2, §4.6.4), so the shallower tree shortens the step.
 template <class T, std::size_t L>
 inline T estrin(const std::array<double, L>& c, const T& u) {
   std::array<T, (L + 1) / 2> p;

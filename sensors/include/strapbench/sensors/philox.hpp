@@ -110,8 +110,8 @@ inline IntLanesOf<T> vehicle_lanes(std::uint64_t first) {
 
 /// Rounds of the draws strapbench makes: 7, the fewest with which Philox4x32 passes TestU01's BigCrush
 /// (Salmon et al. 2011, table 2: "Crush-resistant"), rather than Random123's default 10, whose three
-/// further rounds are a margin against statistical tests no IMU noise needs: 3.8 ns more per block of 8 lanes
-/// (5.5 against 9.3 ns, Zen 5), ~6% of a Monte Carlo's time at 1.75 blocks per sample (montecarlo/README.md).
+/// further rounds are a margin against statistical tests no IMU noise needs, and would cost a Monte Carlo a
+/// visible share of its time (montecarlo/README.md).
 /// Both round counts are checked against Random123's answers.
 inline constexpr int kPhiloxRounds = 7;
 
