@@ -5,15 +5,21 @@ add_library(strapbench_options INTERFACE)
 # GCC 12 reports its own AVX-512 intrinsics (_mm512_undefined_pd) as uninitialized once inlined: silenced.
 target_compile_options(strapbench_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-psabi -Wno-uninitialized
                                                     $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+# GCC 12 reports -Wrestrict inside libstdc++'s own std::string concatenation and char_traits::copy once
+# inlined at -O2, a false positive (GCC bugs 105329 and 105651): silenced for GCC 12 alone, so that every
+# other compiler still warns. In place of a pragma in each file that concatenates strings.
+target_compile_options(
+  strapbench_options
+  INTERFACE $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_GREATER_EQUAL:$<CXX_COMPILER_VERSION>,12>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 # The floating-point rule for every own target, whether or not it links strapbench::kernels (which carries
 # it to consumers).
 target_compile_options(strapbench_options INTERFACE -ffp-contract=off
                                                     $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>)
 # GCC's first instruction scheduling pass (before register allocation; off by default on x86) with its
 # register-pressure model, for the translation units that run the batch engine: a pack-step is a few hundred
-# SIMD operations, many independent, more than the out-of-order window holds; scheduled, the seed's engine
-# ran 1.02-1.04x as fast (N = 4096, one thread, 2-core AMD EPYC Zen 5; bench/README.md, "Build flags").
-# Not on every target: the scalar and Eigen baselines' loops ran ~8% slower with it (bench/baselines.cpp).
+# SIMD operations, many independent, more than the out-of-order window holds, and scheduled the engine runs
+# faster (bench/README.md, "Build flags", has the figures). Not on every target: the scalar and Eigen
+# baselines' loops run slower with it (bench/baselines.cpp).
 # Scheduling reorders, it does not change a value: strapbench_golden and kernels_batch_test carry it too.
 # Applied per source file: set_source_files_properties(f PROPERTIES COMPILE_OPTIONS "${STRAPBENCH_ENGINE_SCHED_FLAGS}").
 set(STRAPBENCH_ENGINE_SCHED_FLAGS "$<$<CXX_COMPILER_ID:GNU>:-fschedule-insns;-fsched-pressure>")

@@ -1,13 +1,9 @@
 // results.json and cost.json (io::json_text: numbers that read back to the same double, non-finite ones null
 // with their reason) and the CSV tables (17 significant digits): every number of the matrix and its analysis.
-// GCC 12 warns -Wrestrict inside std::string concatenation at -O2 (a false positive: GCC PR 105329); the
-// pragma comes first so that it covers <string>, where the warning is reported.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <numbers>
 #include <string>
 
 #include "strapbench/io/json.hpp"
@@ -18,7 +14,7 @@ namespace strapbench::validate {
 
 namespace {
 
-constexpr double kArcsecPerRad = 180.0 * 3600.0 / M_PI;
+constexpr double kArcsecPerRad = 180.0 * 3600.0 / std::numbers::pi;
 
 std::string num(double x) {  // a CSV number: 17 significant digits ("null" when not finite)
   if (!std::isfinite(x))

@@ -24,13 +24,14 @@ namespace strapbench {
 struct SeedKernel {
   static constexpr int kSamples = 1;  ///< raw IMU samples consumed per navigation update
   static constexpr KernelInfo kInfo{
-      "seed",
-      "the course notes' step: 1+prev coning & sculling, mid-point gravity/Coriolis, mid-point position",
-      "NOTES.md sections 4-6 (course notes on strapdown INS, with errata)",
-      4,
-      4,
-      kSamples,
-      validity::kRotationHalf};
+      .name = "seed",
+      .description =
+          "the course notes' step: 1+prev coning & sculling, mid-point gravity/Coriolis, mid-point position",
+      .source = "NOTES.md sections 4-6 (course notes on strapdown INS, with errata)",
+      .coning_order = 4,
+      .sculling_order = 4,
+      .samples = kSamples,
+      .max_phi = validity::kRotationHalf};
 
   template <class T>
   static void step(NavState<T>& s, std::span<const Increment<T>, kSamples> in) {
@@ -56,12 +57,7 @@ struct SeedKernel {
 
     const auto p = position::midpoint<T>({s.lat, s.lon, s.h}, s.v_n, v_new, dt, e_mid.radii.R_M);
 
-    s.dtheta_prev = m.dtheta;
-    s.dvel_prev = m.dvel;
-    s.v_n_prev = s.v_n;
-    s.lat_prev = s.lat;
-    s.h_prev = s.h;
-    s.dt_prev = dt;
+    s.push_history(m.dtheta, m.dvel, s.v_n, dt);
     s.q_bn = q_new;
     s.v_n = v_new;
     s.lat = p.lat;

@@ -124,14 +124,16 @@ struct SeedWander {
   using attitude_type = attitude::Quaternion<coning::OnePlusPrevious, rotvec::Exact, Epoch::midpoint>;
   using velocity_type = velocity::Algorithm<sculling::OnePlusPrevious<>, gravity::ExtrapolatedMid>;
   static constexpr KernelInfo kInfo{
-      "seed-wander",
-      "seed in the wander-azimuth frame (q_bw, v_w, q_ne, no tan or 1/cos phi): pole-safe",
-      "Savage, Strapdown Analytics ch. 4-5 and JGCD 21(2), 1998; Titterton & Weston 2004 3.7; NOTES.md 4-6",
-      4,
-      4,
-      kSamples,
-      validity::kRotationHalf,
-      0.0};  // pole-safe
+      .name = "seed-wander",
+      .description = "seed in the wander-azimuth frame (q_bw, v_w, q_ne, no tan or 1/cos phi): pole-safe",
+      .source =
+          "Savage, Strapdown Analytics ch. 4-5 and JGCD 21(2), 1998; Titterton & Weston 2004 3.7; NOTES.md "
+          "4-6",
+      .coning_order = 4,
+      .sculling_order = 4,
+      .samples = kSamples,
+      .max_phi = validity::kRotationHalf,
+      .pole_distance_m = 0.0};  // pole-safe
 
   template <class T>
   static void step(NavState<T>& s, std::span<const Increment<T>, kSamples> in) {
@@ -176,12 +178,7 @@ struct SeedWander {
     const NePosition<T> p1 = wander::view_from_quat_ne(q_ne_new);
     const Quat<T> q_wn1 = wander::quat_z_from_cos_sin(p1.cos_wa, p1.sin_wa);
 
-    s.dtheta_prev = m.dtheta;
-    s.dvel_prev = m.dvel;
-    s.v_n_prev = v_w;
-    s.lat_prev = s.lat;
-    s.h_prev = s.h;
-    s.dt_prev = dt;
+    s.push_history(m.dtheta, m.dvel, v_w, dt);
     s.q_ne = q_ne_new;
     s.q_bn = q_wn1 * q_bw_new;
     s.v_n = {mul_sub(p1.cos_wa, v_new.x, p1.sin_wa * v_new.y),

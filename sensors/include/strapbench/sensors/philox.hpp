@@ -110,8 +110,8 @@ inline IntLanesOf<T> vehicle_lanes(std::uint64_t first) {
 
 /// Rounds of the draws strapbench makes: 7, the fewest with which Philox4x32 passes TestU01's BigCrush
 /// (Salmon et al. 2011, table 2: "Crush-resistant"), rather than Random123's default 10, whose three
-/// further rounds are a margin against statistical tests no IMU noise needs: 3.8 ns more per block of 8 lanes
-/// (5.5 against 9.3 ns, Zen 5), ~6% of a Monte Carlo's time at 1.75 blocks per sample (montecarlo/README.md).
+/// further rounds are a margin against statistical tests no IMU noise needs, and would cost a Monte Carlo a
+/// visible share of its time (montecarlo/README.md).
 /// Both round counts are checked against Random123's answers.
 inline constexpr int kPhiloxRounds = 7;
 
@@ -135,7 +135,8 @@ class VehicleKey {
   /// Block (sample, stream) of this key's vehicles: Philox4x32-kPhiloxRounds of (sample, stream, vehicle),
   /// each word in the lower half of its lane; the upper halves are unspecified (what `normals4` reads).
   PhiloxBlock<U> block_low_words(std::uint32_t sample, std::uint32_t stream) const {
-    static_assert(kPhiloxRounds > 1);
+    static_assert(kPhiloxRounds > 1,
+                  "the first round is computed apart from the loop of the others: at least two rounds");
     const std::uint64_t p0 = std::uint64_t(sample) * kPhiloxM0;  // the round's other product: scalar
     // After round 1: (hi(p1) ^ stream ^ k0, p1, hi(p0) ^ vehicle_hi ^ k1, p0), read in their lower halves.
     const PhiloxBlock<U> c{hi_p1_k0_ ^ U(std::uint64_t(stream)), p1_, hi_k1_ ^ U(p0 >> 32), U(p0)};
