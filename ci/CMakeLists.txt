@@ -54,3 +54,12 @@ if(STRAPBENCH_BUILD_TESTS AND NOT STRAPBENCH_SANITIZE)
   add_test(NAME ci_mutation_harness_self_test COMMAND ${PROJECT_SOURCE_DIR}/scripts/mutants.sh --self-test)
   set_tests_properties(ci_mutation_harness_self_test PROPERTIES LABELS validation TIMEOUT 900)
 endif()
+
+# Driver functions a screen long: no function body outside the tests is longer than 100 lines
+# (scripts/function_lengths.py, a brace scanner; its output names each one over). Once, in a build without
+# the sanitizers: the sources are the same in every build.
+if(STRAPBENCH_BUILD_TESTS AND NOT STRAPBENCH_SANITIZE)
+  add_test(NAME ci_function_lengths COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py
+                                            --max 100 ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ci_function_lengths PROPERTIES LABELS "unit;fast")
+endif()

@@ -146,7 +146,8 @@ def main():
     shown = found if args.max is None else [f for f in found if f[0] > args.max]
     for length, path, start, name in shown[: args.top] if args.max is None else shown:
         print(f"{os.path.relpath(path)}:{start}: {name} {length} lines")
-    print(f"{len(found)} functions, {sum(1 for f in found if f[0] > 100)} over 100 lines",
+    limit = 100 if args.max is None else args.max
+    print(f"{len(found)} functions, {sum(1 for f in found if f[0] > limit)} over {limit} lines",
           file=sys.stderr)
     return 1 if args.max is not None and shown else 0
 
