@@ -36,9 +36,12 @@ inline Increment<double> vehicle_increment(std::size_t i, std::size_t k) {
 /// One scalar vehicle through `Epochs` updates of kernel K, reading its samples from in[0, Epochs ·
 /// K::kSamples). Flattened like the batch engine's pack loop, so that the scalar and batch instantiations of
 /// the kernel are compiled alike (only libm's sin/cos stay calls) and the work gate counts the kernel as
-/// written, not whatever GCC's unit-wide inlining budget left as calls.
+/// written, not whatever GCC's unit-wide inlining budget left as calls. Internal linkage (`static`): each
+/// user compiles its own copy, which GCC may inline into its one caller, as when the bench and the work
+/// probe each defined it in an unnamed namespace; an external definition changes that code and moved the
+/// work gate's scalar counts (ci/baselines/work.json).
 template <class K, std::size_t Epochs>
-STRAPBENCH_FLATTEN void scalar_vehicle(NavState<double>& s, const Increment<double>* in) {
+STRAPBENCH_FLATTEN static void scalar_vehicle(NavState<double>& s, const Increment<double>* in) {
   constexpr int S = K::kSamples;
   for (std::size_t e = 0; e < Epochs; ++e)
     K::template step<double>(s, std::span<const Increment<double>, S>(in + e * S, S));
