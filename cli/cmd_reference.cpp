@@ -11,6 +11,7 @@
 #include "options.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/file_format.hpp"
+#include "strapbench/io/json.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/reference/catalogue.hpp"
 #include "strapbench/reference/generator.hpp"

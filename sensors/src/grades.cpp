@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "strapbench/io/error.hpp"
+#include "strapbench/io/json.hpp"
 #include "strapbench/io/text_table.hpp"
 
 namespace strapbench::sensors {

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "strapbench/io/json.hpp"
 #include "strapbench/sensors/grades.hpp"
 #include "strapbench/sensors/imu_error.hpp"
 

@@ -12,9 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace strapbench::io {
+#include "strapbench/io/json_fwd.hpp"
 
-using Json = nlohmann::ordered_json;
+namespace strapbench::io {
 
 /// Suffix of the member that says why a number is null.
 inline constexpr const char* kNullReasonSuffix = "_null_reason";

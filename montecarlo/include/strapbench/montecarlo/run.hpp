@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "strapbench/io/json.hpp"
+#include "strapbench/io/json_fwd.hpp"
 #include "strapbench/sensors/grades.hpp"
 
 namespace strapbench::montecarlo {

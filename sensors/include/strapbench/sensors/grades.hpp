@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "strapbench/io/json.hpp"
+#include "strapbench/io/json_fwd.hpp"
 #include "strapbench/sensors/imu_error.hpp"
 
 namespace strapbench::sensors {
