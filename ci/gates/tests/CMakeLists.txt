@@ -24,15 +24,8 @@ if(STRAPBENCH_TEST_PYTHON3)
                      $<TARGET_FILE:gates_probe_plain> $<TARGET_FILE:gates_probe_heavy> ${mode})
     set_tests_properties(gates_work_selftest_${mode} PROPERTIES LABELS "validation;fast" SKIP_RETURN_CODE 77 TIMEOUT 600)
   endforeach()
-  # Under the sanitizers the command line's first pass takes three kernels (the seed, a quaternion and a DCM
-  # kernel): gates_accuracy_selftest runs every kernel through the same gate code in-process there.
-  set(first_pass "")
-  if(STRAPBENCH_SANITIZE)
-    set(first_pass "seed,quat4,dcm4-exact")
-  endif()
   add_test(NAME gates_cli_test COMMAND ${STRAPBENCH_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
-                                       $<TARGET_FILE:strapbench> ${PROJECT_SOURCE_DIR}/ci/baselines/accuracy.json
-                                       ${first_pass})
+                                       $<TARGET_FILE:strapbench> ${PROJECT_SOURCE_DIR}/ci/baselines/accuracy.json)
   set_tests_properties(gates_cli_test PROPERTIES LABELS validation TIMEOUT 600)
   if(STRAPBENCH_BUILD_BENCH)
     add_test(NAME gates_speed_smoke_test

@@ -3,11 +3,7 @@
 error was smaller fails on that row; a kernel that left the catalogue fails, one new since the baseline is
 reported; bad input exits 2 naming what is wrong, with nothing written; --update --kernels merges.
 
-usage: cli_test.py STRAPBENCH COMMITTED_ACCURACY_BASELINE [KERNELS]
-
-KERNELS (comma-separated) narrows the first pass, the whole committed baseline, to those kernels' rows: the
-sanitizer build gives it, where gates_accuracy_selftest already measures every kernel in-process and this
-test's own subject is the command line around it.
+usage: cli_test.py STRAPBENCH COMMITTED_ACCURACY_BASELINE
 """
 import json
 import os
@@ -16,7 +12,6 @@ import sys
 import tempfile
 
 strapbench, committed = sys.argv[1:3]
-first_pass = sys.argv[3].split(",") if len(sys.argv) > 3 else None
 
 
 def run(*args):
@@ -39,13 +34,10 @@ with tempfile.TemporaryDirectory() as d:
     out = os.path.join(d, "out.json")
     base = load(committed)
 
-    narrow = ["--kernels", ",".join(first_pass)] if first_pass else []
-    p = run("accuracy", "--baseline", committed, "--json", out, *narrow)
+    p = run("accuracy", "--baseline", committed, "--json", out)
     assert p.returncode == 0, p.stdout + p.stderr
     v = load(out)
-    rows = [r for r in base["rows"] if not first_pass or r["kernel"] in first_pass]
-    assert rows, f"no baseline rows for {first_pass}"
-    assert v["status"] == "pass" and v["compared"] == len(rows) and v["moved"] == [], v
+    assert v["status"] == "pass" and v["compared"] == len(base["rows"]) and v["moved"] == [], v
 
     # A baseline 1% below today's seed error on one row: that row, and only it, regresses.
     edited = json.loads(json.dumps(base))
