@@ -26,12 +26,12 @@ ScalarRun scalar_run(std::string_view kernel) {
   return f;
 }
 
-void eigen_seed_run(baseline::EigenSeedState* s, std::size_t n, const Increment<double>* in) {
+void eigen_seed_run(eigen_seed::EigenSeedState* s, std::size_t n, const Increment<double>* in) {
   for (std::size_t v = 0; v < n; ++v)
     for (std::size_t e = 0; e < kEpochs; ++e) {
       const Increment<double>& m = in[v * kEpochs + e];
-      baseline::eigen_seed_step(s[v], Eigen::Vector3d(m.dtheta.x, m.dtheta.y, m.dtheta.z),
-                                Eigen::Vector3d(m.dvel.x, m.dvel.y, m.dvel.z), m.dt);
+      eigen_seed::eigen_seed_step(s[v], Eigen::Vector3d(m.dtheta.x, m.dtheta.y, m.dtheta.z),
+                                  Eigen::Vector3d(m.dvel.x, m.dvel.y, m.dvel.z), m.dt);
     }
 }
 

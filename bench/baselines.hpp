@@ -24,6 +24,6 @@ using ScalarRun = void (*)(NavState<double>* s, std::size_t n, const Increment<d
 ScalarRun scalar_run(std::string_view kernel);
 
 /// The plain Eigen seed over vehicles [0, n), kEpochs updates each, vehicle v reading in[v · kEpochs] on.
-void eigen_seed_run(baseline::EigenSeedState* s, std::size_t n, const Increment<double>* in);
+void eigen_seed_run(eigen_seed::EigenSeedState* s, std::size_t n, const Increment<double>* in);
 
 }  // namespace strapbench::bench

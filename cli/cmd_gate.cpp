@@ -25,6 +25,7 @@
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/validate/kernel_table.hpp"
+#include "strapbench/validate/plugin.hpp"
 
 namespace strapbench::cli {
 
@@ -33,7 +34,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kAccuracyUsage =
-    "strapbench gate accuracy [--baseline FILE] [--update] [--json FILE] [--kernels A,B]";
+    "strapbench gate accuracy [--baseline FILE] [--update] [--json FILE] [--kernels A,B] [--plugin FILE.so]";
 constexpr const char* kWorkUsage =
     "strapbench gate work [--probe FILE] [--baseline FILE] [--update] [--json FILE] [--kernels A,B]\n"
     "                            [--census-only] [--valgrind FILE] [--jobs N]";
@@ -42,7 +43,7 @@ constexpr const char* kSpeedUsage =
 constexpr const char* kAbout =
     "  accuracy: every catalogue kernel on 9 motion cases at 100 to 800 Hz against the committed errors\n"
     "            (default ci/baselines/accuracy.json); fails when an error grew beyond 1e-9 relative plus\n"
-    "            its rounding floor.\n"
+    "            its rounding floor. With --plugin: the plugin's kernels against --baseline, their own.\n"
     "  work:     operation census and cachegrind instructions per vehicle-step, scalar and batched (default\n"
     "            ci/baselines/work.json, probe build at x86-64-v3: Valgrind cannot decode AVX-512); fails on "
     "a\n"
@@ -64,6 +65,7 @@ struct GateOptions {
   std::string json;
   bool update = false;
   std::string kernels;
+  PluginOption plugins;
 
   void add(CLI::App& app) {
     app.add_option("--baseline", baseline, "the committed baseline")
@@ -74,6 +76,8 @@ struct GateOptions {
     app.add_option("--json", json, "also the outcome as JSON")->type_name("FILE");
     app.add_option("--kernels", kernels, "only these kernels")->type_name("A,B");
   }
+  /// Accuracy only: --plugin, whose kernels are judged against a baseline of their own.
+  void add_plugins(CLI::App& app) { plugins.add(app); }
 };
 
 void progress(const std::string& line) {
@@ -150,13 +154,22 @@ int gate_accuracy(int argc, char** argv, int first) {
   GateOptions g;
   g.baseline = "ci/baselines/accuracy.json";
   g.add(*app);
+  g.add_plugins(*app);
   if (!parse(*app, argc, argv, first))
     return print_help(*app);
+  // The loaded kernels go against their own baseline: the committed one holds the catalogue's rows.
+  if (!g.plugins.files.empty() && app->count("--baseline") == 0)
+    throw io::InputError("--plugin: give your kernels' own baseline (--baseline FILE; --update writes it)");
+  validate::load_plugins(g.plugins.files);
   const auto& table = validate::kernel_table();
   std::vector<std::string> catalogue;
   for (const auto& k : table)
     catalogue.emplace_back(k.info->name);
-  const std::vector<std::string> subset = checked_subset(g.kernels, catalogue);
+  std::vector<std::string> subset = checked_subset(g.kernels, catalogue);
+  if (subset.empty() && !g.plugins.files.empty())  // by default the loaded kernels alone
+    for (const auto& k : table)
+      if (k.kind != validate::KernelKind::catalogue)
+        subset.emplace_back(k.info->name);
   gates::Baseline base;
   if (!g.update)
     base = gates::read_baseline(g.baseline, "accuracy");  // a bad baseline fails before any work

@@ -1,16 +1,17 @@
-// strapbench kernels: the catalogue, one line per kernel.
+// strapbench kernels: the catalogue and the loaded plugins' kernels, one line per kernel.
 #include <cstdio>
 #include <string>
 
 #include "commands.hpp"
 #include "options.hpp"
-#include "strapbench/kernels/catalogue.hpp"
+#include "strapbench/validate/kernel_table.hpp"
+#include "strapbench/validate/plugin.hpp"
 
 namespace strapbench::cli {
 
 int cmd_kernels(int argc, char** argv, int first) {
   auto app =
-      make_app("strapbench kernels [--names]",
+      make_app("strapbench kernels [--names] [--plugin FILE.so]",
                "Output: per kernel its name, samples per update N, coning and sculling orders (the power of "
                "the update\ninterval in the per-update error on the coning / sculling references), its "
                "description, and its source.\n");
@@ -18,8 +19,11 @@ int cmd_kernels(int argc, char** argv, int first) {
   app->add_flag(
       "--names", names_only,
       "the kernel names only, one per line (for scripts: `for k in $(strapbench kernels --names)`)");
+  PluginOption plugins;
+  plugins.add(*app);
   if (!parse(*app, argc, argv, first))
     return print_help(*app);
+  validate::load_plugins(plugins.files);
   if (!names_only)
     std::printf(
         "max|phi|: rotation per update [rad] up to which the algorithms hold to their declared orders "
@@ -29,18 +33,21 @@ int cmd_kernels(int argc, char** argv, int first) {
   if (!names_only)
     std::printf("%-24s %2s %6s %8s %7s %7s  %s\n", "name", "N", "coning", "sculling", "max|phi|", "pole[m]",
                 "description / source");
-  for_each_kernel([&]<class K>() {
-    const KernelInfo& k = K::kInfo;
+  for (const validate::KernelEntry& e : validate::kernel_table()) {
+    const KernelInfo& k = *e.info;
     const std::string name(k.name);
     if (names_only) {
       std::printf("%s\n", name.c_str());
-      return;
+      continue;
     }
     const std::string pole = k.pole_distance_m > 0 ? std::to_string(int(k.pole_distance_m)) : "safe";
-    std::printf("%-24s %2d %6d %8d %7.2f %7s  %.*s\n%63s%.*s\n", name.c_str(), k.samples, k.coning_order,
+    const std::string from = e.kind == validate::KernelKind::catalogue
+                                 ? std::string()
+                                 : std::string(validate::kind_name(e.kind)) + " " + e.origin + "; ";
+    std::printf("%-24s %2d %6d %8d %7.2f %7s  %.*s\n%63s%s%.*s\n", name.c_str(), k.samples, k.coning_order,
                 k.sculling_order, k.max_phi, pole.c_str(), int(k.description.size()), k.description.data(),
-                "source: ", int(k.source.size()), k.source.data());
-  });
+                "source: ", from.c_str(), int(k.source.size()), k.source.data());
+  }
   return 0;
 }
 

@@ -23,6 +23,7 @@
 #include "strapbench/validate/grade_tables.hpp"
 #include "strapbench/validate/kernel_table.hpp"
 #include "strapbench/validate/matrix.hpp"
+#include "strapbench/validate/plugin.hpp"
 #include "strapbench/validate/polar_table.hpp"
 #include "strapbench/validate/reference_set.hpp"
 #include "strapbench/validate/report_files.hpp"
@@ -37,7 +38,8 @@ constexpr const char* kUsage =
     "strapbench report --out DIR [--quick | --full] [--kernels NAME,...] [--no-plots]\n"
     "                         [--bench-json FILE]";
 constexpr const char* kDescription =
-    "Every catalogue kernel x motion cases x rates against exact references; writes DIR/report.md,\n"
+    "Every catalogue kernel (and every --plugin's) x motion cases x rates against exact references; writes "
+    "DIR/report.md,\n"
     "DIR/results.json (deterministic), DIR/runs.csv, orders.csv, closed_forms.csv, sculling_forms.csv,\n"
     "DIR/cost.json (timings) and DIR/plot_*.png (validate/plot_report.py with /usr/bin/python3 and "
     "matplotlib).";
@@ -49,6 +51,7 @@ struct ReportOptions {
   std::string kernels;
   std::string bench_json;
   GravityOption gravity;
+  PluginOption plugins;
 
   void add(CLI::App& app) {
     app.add_option("--out", out, "the report's directory")->type_name("DIR")->required();
@@ -64,6 +67,7 @@ struct ReportOptions {
            "--benchmark_format=json (or --benchmark_out=FILE), beside the in-process ones")
         ->type_name("FILE");
     gravity.add(app);
+    plugins.add(app);
   }
 };
 
@@ -84,7 +88,8 @@ void progress(const std::string& line) {
 validate::MatrixSpec report_spec(const ReportOptions& opts) {
   validate::MatrixSpec spec = validate::matrix_spec(opts.quick ? "quick" : opts.full ? "full" : "default");
   for (const std::string& k : split_list(opts.kernels)) {
-    if (!find_kernel_info(k))
+    const auto& table = validate::kernel_table();
+    if (std::none_of(table.begin(), table.end(), [&](const auto& e) { return e.info->name == k; }))
       throw io::InputError("--kernels: unknown kernel '" + k + "' (see strapbench kernels)");
     spec.kernels.push_back(k);
   }
@@ -113,7 +118,8 @@ void time_kernels(const validate::MatrixResults& m, bool quick, validate::Timing
   timing.batch_ns_per_update.assign(table.size(), 0.0);
   for (int k : m.kernels) {
     timing.scalar_ns_per_update[k] = table[k].time_scalar_ns(ref, 3);
-    timing.batch_ns_per_update[k] = table[k].time_batch_ns(ref, 3);
+    if (table[k].time_batch_ns)  // none for a scalar-only plugin
+      timing.batch_ns_per_update[k] = table[k].time_batch_ns(ref, 3);
   }
 }
 
@@ -190,6 +196,7 @@ int cmd_report(int argc, char** argv, int first) {
     return print_help(*app);
   const std::string& dir = opts.out;
   opts.gravity.apply();
+  validate::load_plugins(opts.plugins.files);
   if (opts.quick && opts.full)
     throw io::InputError("--quick and --full: give one of them, not both");
   if (dir.empty())

@@ -116,10 +116,11 @@ std::string missing_message(const CLI::App& app, const CLI::RequiredError& e) {
   return e.what();
 }
 
-/// InputError "option --x given twice" for the first option given more than once (flags included).
+/// InputError "option --x given twice" for the first option given more than once (flags included), but
+/// those meant to repeat (--plugin).
 void refuse_repeats(const CLI::App& app) {
   for (const CLI::Option* o : app.get_options())
-    if (o->count() > 1)
+    if (o->count() > 1 && o->get_multi_option_policy() != CLI::MultiOptionPolicy::TakeAll)
       throw io::InputError("option " + o->get_name() + " given twice");
 }
 
@@ -429,6 +430,16 @@ void GravityOption::add(CLI::App& app) {
 
 void GravityOption::apply() const {
   wgs84::set_gravity_model(*wgs84::find_gravity_model(name));
+}
+
+void PluginOption::add(CLI::App& app) {
+  app.add_option("--plugin", files,
+                 "a kernel plugin (a shared library built with strapbench_add_kernel_plugin): its kernels "
+                 "run beside the catalogue's; repeatable. It runs inside this process and can crash it")
+      ->type_name("FILE.so")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->group("Your own kernels");
 }
 
 void GpsStartOption::add(CLI::App& app, const std::string& default_help) {

@@ -124,6 +124,14 @@ struct GravityOption {
   void apply() const;
 };
 
+/// --plugin FILE, repeatable: kernels from shared libraries beside the catalogue (validate/plugin.hpp;
+/// kernels/README.md, "Testing your own mechanization").
+struct PluginOption {
+  std::vector<std::string> files;
+
+  void add(CLI::App& app);
+};
+
 /// --gps-start W,S: the GPS week and seconds of week of t = 0, for kf-gins navigation files.
 struct GpsStartOption {
   std::optional<std::string> text;

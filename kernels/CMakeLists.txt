@@ -24,10 +24,10 @@ target_compile_options(strapbench_kernels INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,
 target_compile_options(strapbench_kernels INTERFACE
                        $<$<COMPILE_LANG_AND_ID:CXX,Clang,AppleClang>:-fconstexpr-steps=268435456>)
 
-# The plain Eigen implementation of the seed's equations: the tests' cross-check and bench/'s baseline.
-# Not part of the installed package.
+# The plain Eigen implementation of the seed's equations (examples/eigen_seed/, also the scalar-only plugin
+# example): the tests' cross-check and bench/'s baseline. Not part of the installed package.
 add_library(strapbench_eigen_baseline INTERFACE)
-target_include_directories(strapbench_eigen_baseline INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/baseline)
+target_include_directories(strapbench_eigen_baseline INTERFACE ${PROJECT_SOURCE_DIR}/examples/eigen_seed)
 target_link_libraries(strapbench_eigen_baseline INTERFACE Eigen3::Eigen)
 
 add_subdirectory(engine)

@@ -80,8 +80,8 @@ TEST(Seed, OneStepAgreesWithPlainEigen) {
     s.h_prev = h + u(rng);
     s.dt_prev = 0.005 * (1.5 + u(rng));
 
-    baseline::EigenSeedState b =
-        baseline::eigen_seed_initial({q.w, q.x, q.y, q.z}, {v.x, v.y, v.z}, lat, lon, h);
+    eigen_seed::EigenSeedState b =
+        eigen_seed::eigen_seed_initial({q.w, q.x, q.y, q.z}, {v.x, v.y, v.z}, lat, lon, h);
     b.dtheta_prev = {s.dtheta_prev.x, s.dtheta_prev.y, s.dtheta_prev.z};
     b.dvel_prev = {s.dvel_prev.x, s.dvel_prev.y, s.dvel_prev.z};
     b.v_n_prev = {s.v_n_prev.x, s.v_n_prev.y, s.v_n_prev.z};
@@ -90,7 +90,7 @@ TEST(Seed, OneStepAgreesWithPlainEigen) {
     b.dt_prev = s.dt_prev;
 
     step(s, Increment<double>{dth, dv, dt});
-    baseline::eigen_seed_step(b, {dth.x, dth.y, dth.z}, {dv.x, dv.y, dv.z}, dt);
+    eigen_seed::eigen_seed_step(b, {dth.x, dth.y, dth.z}, {dv.x, dv.y, dv.z}, dt);
 
     const Quat<double> qb{b.q_bn.w(), b.q_bn.x(), b.q_bn.y(), b.q_bn.z()};
     EXPECT_LT(test::attitude_error(s.q_bn, qb), 1e-14) << trial;

@@ -1,27 +1,72 @@
 #include "strapbench/validate/kernel_table.hpp"
 
+#include "strapbench/io/error.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 
 namespace strapbench::validate {
 
+namespace {
+
+std::vector<KernelEntry> catalogue_entries() {
+  const auto nav = detail::nav_functions();
+  const auto nav_lanes = detail::nav_lanes_functions();
+  const auto alg = detail::algorithm_functions();
+  const auto census = detail::censuses();
+  const auto timing = detail::timing_functions();
+  const auto batch_timing = detail::batch_timing_functions();
+  const auto exact = detail::rotation_exact_flags();
+  std::vector<KernelEntry> t;
+  std::size_t i = 0;
+  for_each_kernel([&]<class K>() {
+    t.push_back({.info = &K::kInfo,
+                 .kind = KernelKind::catalogue,
+                 .origin = {},
+                 .rotation_exact = exact[i],
+                 .nav = nav[i],
+                 .nav_lanes = nav_lanes[i],
+                 .algorithm = alg[i],
+                 .census = census[i],
+                 .has_census = true,
+                 .time_scalar_ns = timing[i],
+                 .time_batch_ns = batch_timing[i]});
+    ++i;
+  });
+  return t;
+}
+
+std::vector<KernelEntry>& table() {
+  static std::vector<KernelEntry> t = catalogue_entries();
+  return t;
+}
+
+std::string source_of(const KernelEntry& e) {
+  return e.kind == KernelKind::catalogue ? std::string("the catalogue") : "plugin " + e.origin;
+}
+
+}  // namespace
+
+const char* kind_name(KernelKind k) {
+  switch (k) {
+    case KernelKind::catalogue:
+      return "catalogue";
+    case KernelKind::plugin:
+      return "plugin";
+    case KernelKind::plugin_scalar:
+      return "plugin-scalar";
+  }
+  return "?";
+}
+
 const std::vector<KernelEntry>& kernel_table() {
-  static const std::vector<KernelEntry> table = [] {
-    const auto nav = detail::nav_functions();
-    const auto nav_lanes = detail::nav_lanes_functions();
-    const auto alg = detail::algorithm_functions();
-    const auto census = detail::censuses();
-    const auto timing = detail::timing_functions();
-    const auto batch_timing = detail::batch_timing_functions();
-    const auto exact = detail::rotation_exact_flags();
-    std::vector<KernelEntry> t;
-    std::size_t i = 0;
-    for_each_kernel([&]<class K>() {
-      t.push_back({&K::kInfo, exact[i], nav[i], nav_lanes[i], alg[i], census[i], timing[i], batch_timing[i]});
-      ++i;
-    });
-    return t;
-  }();
-  return table;
+  return table();
+}
+
+void add_kernel(KernelEntry e) {
+  for (const KernelEntry& k : table())
+    if (k.info->name == e.info->name)
+      throw io::InputError("kernel '" + std::string(e.info->name) + "' of " + source_of(e) +
+                           ": the name is taken by '" + std::string(k.info->name) + "' of " + source_of(k));
+  table().push_back(std::move(e));
 }
 
 }  // namespace strapbench::validate

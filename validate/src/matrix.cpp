@@ -152,11 +152,11 @@ RunResult run_task(const MatrixSpec& spec, int c, const Task& t, Reference& ref)
   r.imu_view = in_list(spec.rates, r.imu_rate);
   r.nav_view = in_list(spec.nav_rates, r.nav_rate);
   r.nav = e.nav(ref, t.imu_rate == spec.series_rate ? spec.series_points : 0);
-  if (mc.algorithm) {
+  if (mc.algorithm && e.algorithm) {
     r.has_algorithm = true;
     r.algorithm = e.algorithm(ref);
   }
-  r.flops_per_second = double(e.census.flops) * r.nav_rate;
+  r.flops_per_second = e.has_census ? double(e.census.flops) * r.nav_rate : 0.0;
   return r;
 }
 

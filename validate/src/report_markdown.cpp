@@ -23,8 +23,11 @@ std::string f(const char* fmt, double x) {
 std::string e1(double x) {
   return std::isfinite(x) ? f("%.1e", x) : "diverged";  // a non-finite run's statistics are +inf
 }
+/// A kernel's name; a loaded kernel's with its kind, so that the tables tell it from the catalogue's.
 std::string name(int k) {
-  return std::string(kernel_table()[k].info->name);
+  const KernelEntry& e = kernel_table()[k];
+  const std::string n(e.info->name);
+  return e.kind == KernelKind::catalogue ? n : n + " (" + kind_name(e.kind) + ")";
 }
 std::string hz(double r) {
   return f("%g", r);
@@ -398,7 +401,9 @@ void cost_section(std::string& o, const MatrixResults& m, const Timing& tm) {
   o += "\n";
   for (int k : m.kernels) {
     o += "| " + name(k) + " | " + std::to_string(table[k].info->samples) + " | " +
-         std::to_string(table[k].census.flops) + " | " + std::to_string(table[k].census.transcendentals) +
+         (table[k].has_census ? std::to_string(table[k].census.flops) + " | " +
+                                    std::to_string(table[k].census.transcendentals)
+                              : std::string("– | –")) +
          " | " + ns_cell(at(tm.scalar_ns_per_update, k)) + " | " + ns_cell(at(tm.batch_ns_per_update, k)) +
          " |";
     if (tm.have_bench_json)

@@ -74,16 +74,26 @@ io::Json form_json(const Row& r, const io::Json& own) {
 
 io::Json kernel_json(int index) {
   const KernelEntry& e = kernel_table()[std::size_t(index)];
-  return {{"index", index},
-          {"name", e.info->name},
-          {"samples", e.info->samples},
-          {"coning_order", e.info->coning_order},
-          {"sculling_order", e.info->sculling_order},
-          {"rotation_exact", e.rotation_exact},
-          {"flops_per_update", e.census.flops},
-          {"transcendentals_per_update", e.census.transcendentals},
-          {"description", e.info->description},
-          {"source", e.info->source}};
+  io::Json j = {{"index", index},
+                {"name", e.info->name},
+                {"kind", kind_name(e.kind)},
+                {"samples", e.info->samples},
+                {"coning_order", e.info->coning_order},
+                {"sculling_order", e.info->sculling_order},
+                {"rotation_exact", e.rotation_exact},
+                {"flops_per_update", e.census.flops},
+                {"transcendentals_per_update", e.census.transcendentals},
+                {"description", e.info->description},
+                {"source", e.info->source}};
+  if (!e.origin.empty())
+    j["origin"] = e.origin;
+  if (!e.has_census) {
+    for (const char* key : {"flops_per_update", "transcendentals_per_update"}) {
+      j[key] = nullptr;
+      j[std::string(key) + "_null_reason"] = "not counted: a scalar-only kernel has no lane-generic step";
+    }
+  }
+  return j;
 }
 
 io::Json case_json(const MotionCase& mc) {
@@ -291,6 +301,14 @@ std::string cost_json(const MatrixResults& m, const Timing& t) {
               {"scalar_ns_per_sample", ns / table[k].info->samples},
               {"batch_ns_per_update", nb},
               {"flops_per_update", table[k].census.flops}};
+    if (!table[k].has_census) {
+      e["flops_per_update"] = nullptr;
+      e["flops_per_update_null_reason"] = "not counted: a scalar-only kernel has no lane-generic step";
+    }
+    if (!table[k].time_batch_ns) {
+      e["batch_ns_per_update"] = nullptr;
+      e["batch_ns_per_update_null_reason"] = "no batch engine: a scalar-only kernel";
+    }
     if (t.have_bench_json) {
       const BenchTime& s = t.bench.scalar[k];
       const BenchTime& b = t.bench.batch[k];

@@ -3,22 +3,16 @@
 // parameters and run lengths in one pack, and more references than lanes of one pack.
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <vector>
 
+#include "metrics_support.hpp"
 #include "strapbench/validate/kernel_table.hpp"
 #include "strapbench/validate/reference_set.hpp"
 
 namespace strapbench::validate {
 namespace {
 
-bool same(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
-void expect_same(const ErrorStats& a, const ErrorStats& b, const char* what, const std::string& where) {
-  EXPECT_TRUE(same(a.max, b.max) && same(a.rms, b.rms) && same(a.final, b.final)) << what << " " << where;
-}
+using testing::expect_same_metrics;
 
 TEST(Lanes, EveryKernelOnLanesGivesTheScalarMetricsBitForBit) {
   ReferenceSet refs;
@@ -34,28 +28,7 @@ TEST(Lanes, EveryKernelOnLanesGivesTheScalarMetricsBitForBit) {
     ASSERT_EQ(batched.size(), lanes.size());
     for (std::size_t i = 0; i < lanes.size(); ++i) {
       const NavMetrics scalar = e.nav(*lanes[i], 10);
-      const NavMetrics& b = batched[i];
-      const std::string where = std::string(e.info->name) + " on " + params[i];
-      expect_same(scalar.att_rad, b.att_rad, "att", where);
-      expect_same(scalar.heading_rad, b.heading_rad, "heading", where);
-      expect_same(scalar.vel_mps, b.vel_mps, "vel", where);
-      expect_same(scalar.horiz_m, b.horiz_m, "horiz", where);
-      expect_same(scalar.vert_m, b.vert_m, "vert", where);
-      EXPECT_TRUE(same(scalar.att_drift_deg_h, b.att_drift_deg_h) &&
-                  same(scalar.vel_drift_mps_h, b.vel_drift_mps_h) &&
-                  same(scalar.heading_drift_deg_h, b.heading_drift_deg_h) &&
-                  same(scalar.horiz_drift_m_h, b.horiz_drift_m_h))
-          << where;
-      EXPECT_EQ(scalar.updates, b.updates) << where;
-      EXPECT_GT(b.updates, 0) << where;
-      EXPECT_EQ(scalar.finite, b.finite) << where;
-      ASSERT_EQ(scalar.series.size(), b.series.size()) << where;
-      for (std::size_t k = 0; k < b.series.size(); ++k)
-        EXPECT_TRUE(same(scalar.series[k].t, b.series[k].t) &&
-                    same(scalar.series[k].att_rad, b.series[k].att_rad) &&
-                    same(scalar.series[k].vel_mps, b.series[k].vel_mps) &&
-                    same(scalar.series[k].pos_m, b.series[k].pos_m))
-            << where << " series " << k;
+      expect_same_metrics(scalar, batched[i], std::string(e.info->name) + " on " + params[i]);
     }
   }
 }

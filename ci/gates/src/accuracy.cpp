@@ -117,11 +117,14 @@ std::vector<Row> measure_accuracy(std::span<const validate::KernelEntry> kernels
       const validate::KernelEntry& k = kernels[std::size_t(i) / rates.size()];
       const std::size_t r = std::size_t(i) % rates.size();
       const validate::NavMetrics m = k.nav(*ref_of[r], 0);
+      // Loaded kernels have no per-update algorithm errors (kernel_table.hpp): their rows are the
+      // end-to-end ones.
+      const bool with_algorithm = mc.algorithm && bool(k.algorithm);
       validate::AlgorithmErrors a;
-      if (mc.algorithm)
+      if (with_algorithm)
         a = k.algorithm(*ref_of[r]);
       add_rows(slot[std::size_t(i)], std::string(k.info->name), mc.id + rate_tag(rates[r]), m, scales[r],
-               mc.algorithm, a, rates[r] / k.info->samples);
+               with_algorithm, a, rates[r] / k.info->samples);
     }
     for (auto& s : slot)
       rows.insert(rows.end(), s.begin(), s.end());

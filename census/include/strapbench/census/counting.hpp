@@ -160,4 +160,17 @@ CountedStep count_step(const NavState<double>& state,
   return {g_ops, convert_fields<double>(s)};
 }
 
+/// The census of one step of K for a moving vehicle: any valid state and increments give the same count
+/// (the kernels have no data-dependent branch; bench/tests/counting_test.cpp checks it), so this one stands
+/// for the kernel in the report and in a plugin's table.
+template <class K>
+OpCounts census_of() {
+  const NavState<double> s =
+      NavState<double>::initial(Quat<double>::identity(), Vec3<double>{100.0, 20.0, -1.0}, 0.7, 0.1, 1000.0);
+  std::array<Increment<double>, K::kSamples> in;
+  for (int k = 0; k < K::kSamples; ++k)
+    in[k] = {Vec3<double>{1e-3, -2e-3, 5e-4 * (k + 1)}, Vec3<double>{0.1, 0.05, -0.098}, 0.01};
+  return count_step<K>(s, in).ops;
+}
+
 }  // namespace strapbench::bench

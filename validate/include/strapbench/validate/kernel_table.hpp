@@ -1,12 +1,15 @@
-// The catalogue as the matrix runner sees it: per kernel, its metadata and the runs instantiated for it
-// (end-to-end errors, per-update algorithm errors, operation census, a short timing), so the runner and the
-// report loop over plain data. Instantiated in three translation units (kernel_table_*.cpp) to keep each
-// compile small.
+// The kernels as the matrix runner, the report and the gates see them: the compiled catalogue, then the
+// kernels loaded at run time (plugins: validate/plugin.hpp). Per kernel its metadata and the runs made for
+// it (end-to-end errors, per-update algorithm errors, operation census, short timings), so that every
+// consumer loops over plain data and treats a loaded kernel as a catalogue one. The catalogue's runs are
+// instantiated in a few translation units (kernel_table_*.cpp) to keep each compile small.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "strapbench/kernels/kernel_info.hpp"
@@ -20,27 +23,46 @@ struct KernelCensus {
   std::int64_t transcendentals = 0;  ///< libm calls per update (the kernels' own sin_cos counts in flops)
 };
 
+/// Where a kernel comes from.
+enum class KernelKind {
+  catalogue,  ///< compiled into strapbench
+  plugin,     ///< a lane-generic kernel of a shared library (--plugin): batch engine and census as built in
+  plugin_scalar,  ///< a scalar-only kernel of a shared library: no batch engine, no census
+};
+/// "catalogue", "plugin", "plugin-scalar": in listings, report.md and results.json.
+const char* kind_name(KernelKind k);
+
 struct KernelEntry {
   const KernelInfo* info;
+  KernelKind kind = KernelKind::catalogue;
+  std::string origin;   ///< the plugin's file; empty for the catalogue
   bool rotation_exact;  ///< the velocity algorithm's rotation term is exact for constant ω, f (Savage 1998)
-  NavMetrics (*nav)(const Reference&, int series_points);
-  /// The same over several references, one per lane of the batch engine (nav_lanes.hpp).
-  std::vector<NavMetrics> (*nav_lanes)(std::span<const Reference* const>, int series_points) = nullptr;
-  AlgorithmErrors (*algorithm)(Reference&);
+  std::function<NavMetrics(const Reference&, int series_points)> nav;
+  /// The same over several references, one per lane of the batch engine (nav_lanes.hpp); empty for a
+  /// kernel without one (scalar-only plugins).
+  std::function<std::vector<NavMetrics>(std::span<const Reference* const>, int series_points)> nav_lanes;
+  /// Per-update algorithm errors (algorithm_errors.hpp): they need the kernel's coning and sculling parts
+  /// apart, which only the catalogue's composed kernels expose. Empty for loaded kernels.
+  std::function<AlgorithmErrors(Reference&)> algorithm;
   KernelCensus census;
+  bool has_census = true;  ///< census counted (false: scalar-only plugins, whose step is not lane-generic)
   /// Scalar time per navigation update [ns], best of `repeats` runs over `ref` (not deterministic).
-  double (*time_scalar_ns)(const Reference& ref, int repeats);
+  std::function<double(const Reference& ref, int repeats)> time_scalar_ns;
   /// Batched time per vehicle-step [ns]: the batch engine, one thread, a few packs of vehicles each fed
-  /// `ref`'s stream, best of `repeats` runs (not deterministic).
-  double (*time_batch_ns)(const Reference& ref, int repeats) = nullptr;
+  /// `ref`'s stream, best of `repeats` runs (not deterministic). Empty without a batch engine.
+  std::function<double(const Reference& ref, int repeats)> time_batch_ns;
 };
 
 /// Packs of vehicles in KernelEntry::time_batch_ns: few enough for a short reference's stream to stay in
 /// cache, as in strapbench_bench's batch/K/vehicle/N:4096/threads:1.
 inline constexpr std::size_t kBatchTimingPacks = 4;
 
-/// In catalogue order.
+/// The catalogue in its order, then the loaded kernels in the order they were added.
 const std::vector<KernelEntry>& kernel_table();
+
+/// Adds a loaded kernel; throws io::InputError when its name is taken, naming both sources. Not while a
+/// run reads the table (the CLI adds before it starts).
+void add_kernel(KernelEntry e);
 
 namespace detail {
 using NavFn = NavMetrics (*)(const Reference&, int);

@@ -47,15 +47,25 @@ class NavAccumulator {
   long stride_, count_ = 0;
 };
 
-/// Kernel K over the whole reference; `series_points` = 0 keeps no history.
-template <class K>
-NavMetrics nav_metrics(const Reference& ref, int series_points) {
+/// A run over the whole reference: `run(s, on_epoch)` steps s from the truth's first epoch through the
+/// samples, calling on_epoch(last_sample_index, state) after each update, and returns the samples used; the
+/// metrics of its epochs. `updates` sizes the history (`series_points` = 0 keeps none).
+template <class Run>
+NavMetrics nav_metrics_of_run(const Reference& ref, long updates, int series_points, Run&& run) {
   NavState<double> s = ref.initial;
-  NavAccumulator acc(long(ref.samples.size()) / K::kSamples, series_points);
-  const std::size_t used = mechanize<K>(s, ref.samples, [&](std::size_t last, const NavState<double>& st) {
+  NavAccumulator acc(updates, series_points);
+  const std::size_t used = run(s, [&](std::size_t last, const NavState<double>& st) {
     acc.add(ref.t[last + 1], nav_error(ref.truth[last + 1], st));
   });
   return acc.finish(ref.t[used] - ref.t[0]);
+}
+
+/// Kernel K over the whole reference on the scalar driver.
+template <class K>
+NavMetrics nav_metrics(const Reference& ref, int series_points) {
+  return nav_metrics_of_run(
+      ref, long(ref.samples.size()) / K::kSamples, series_points,
+      [&](NavState<double>& s, auto&& on_epoch) { return mechanize<K>(s, ref.samples, on_epoch); });
 }
 
 }  // namespace strapbench::validate

@@ -1,17 +1,30 @@
 // A plain Eigen implementation of the seed's strapdown step, one vehicle at a time (array of structs),
 // written straight from NOTES.md the way a navigation engineer would write it in a script-turned-program:
-// Eigen types, AngleAxis for rotation vectors, an `if` for the zero-rotation case. It shares nothing with the
-// lane-generic kernel but the WGS84 constants, so agreement between the two checks both.
-// Used by kernels/tests (cross-check to 1e-14) and by bench/ (the "what a user would write" speed baseline).
+// Eigen types, AngleAxis for rotation vectors, an `if` for the zero-rotation case, its own state struct and
+// its own WGS84 constants (the published digits). It includes nothing of strapbench, so agreement with the
+// lane-generic kernel checks both. Used by kernels/tests (cross-check to 1e-14), by bench/ (the "what a user
+// would write" speed baseline) and as the scalar-only plugin example (examples/README.md), which is why it
+// lives here.
 #pragma once
 
 #include <cmath>
 
 #include <Eigen/Geometry>
 
-#include "strapbench/earth/wgs84.hpp"
+namespace eigen_seed {
 
-namespace strapbench::baseline {
+/// WGS84 (NIMA TR8350.2, 3rd ed., tables 3.1 and 3.4; eq. 4-1 and 4-3 for gravity).
+namespace wgs84 {
+inline constexpr double kA = 6378137.0;                   ///< semi-major axis [m]
+inline constexpr double kF = 1.0 / 298.257223563;         ///< flattening
+inline constexpr double kE2 = kF * (2.0 - kF);            ///< first eccentricity squared
+inline constexpr double kB = kA * (1.0 - kF);             ///< semi-minor axis [m]
+inline constexpr double kOmegaE = 7.292115e-5;            ///< Earth rotation rate [rad/s]
+inline constexpr double kGM = 3.986004418e14;             ///< [m³/s²]
+inline constexpr double kGammaE = 9.7803253359;           ///< normal gravity at the equator [m/s²]
+inline constexpr double kSomiglianaK = 0.00193185265241;  ///< b γ_p / (a γ_e) − 1
+inline constexpr double kM = kOmegaE * kOmegaE * kA * kA * kB / kGM;  ///< ω² a² b / GM
+}  // namespace wgs84
 
 struct EigenSeedState {
   Eigen::Quaterniond q_bn = Eigen::Quaterniond::Identity();
@@ -64,8 +77,11 @@ inline Eigen::Vector3d w_en(double lat, double h, const Eigen::Vector3d& v) {
 }
 }  // namespace detail
 
-inline void eigen_seed_step(EigenSeedState& s, const Eigen::Vector3d& dtheta, const Eigen::Vector3d& dvel,
-                            double dt) {
+/// One update on one sample. `Coning` = false drops the coning term Δθ_{k−1}×Δθ/12 from ϕ: the regression
+/// that examples/README.md makes the accuracy gate catch.
+template <bool Coning = true>
+void eigen_seed_step(EigenSeedState& s, const Eigen::Vector3d& dtheta, const Eigen::Vector3d& dvel,
+                     double dt) {
   using namespace detail;
   // Mid-point extrapolation from the two previous epochs.
   const double r = 0.5 * dt / s.dt_prev;
@@ -86,7 +102,7 @@ inline void eigen_seed_step(EigenSeedState& s, const Eigen::Vector3d& dtheta, co
   const Eigen::Vector3d v_new = s.v_n + dv_f + dv_g;
 
   // Attitude, ζ at t_{k−1}.
-  const Eigen::Vector3d phi = dtheta + s.dtheta_prev.cross(dtheta) / 12.0;
+  const Eigen::Vector3d phi = Coning ? Eigen::Vector3d(dtheta + s.dtheta_prev.cross(dtheta) / 12.0) : dtheta;
   const Eigen::Vector3d zeta = (w_ie(s.lat) + w_en(s.lat, s.h, s.v_n)) * dt;
   const Eigen::Quaterniond q_new = (rotvec_quat(-zeta) * s.q_bn * rotvec_quat(phi)).normalized();
 
@@ -111,4 +127,4 @@ inline void eigen_seed_step(EigenSeedState& s, const Eigen::Vector3d& dtheta, co
   s.h = h_new;
 }
 
-}  // namespace strapbench::baseline
+}  // namespace eigen_seed

@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""Runs the installed strapbench on the example plugins (examples/README.md) and checks what a user is told:
+  - eigen-seed (scalar-only, plain Eigen, its own state) scores within 1e-12 relative of the built-in seed
+    on every run of the report, or within the accuracy gate's rounding floor of that number (4 ulp per
+    update of the metric's scale, ci/README.md): the two codes round differently (Eigen's AngleAxis against
+    the kernel's series), and an error of 1e-7 rad is a difference of quaternions that round at 1e-16;
+  - lane-seed (the seed as a lane-generic plugin) scores the seed's numbers bit for bit, with its census;
+  - the accuracy gate passes eigen-seed against a baseline of its own and fails the build without its
+    coning term (exit 1), naming the rows;
+  - bad plugins and options exit 2 with a one-line error that names them, and write nothing.
+Exit 0 when all hold; the first failure's message otherwise."""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+
+RELATIVE = 1e-12
+METRICS = ("att_rad", "heading_rad", "vel_mps", "horiz_m", "vert_m")
+# The accuracy gate's rounding floor (ci/gates/include/strapbench/gates/accuracy.hpp): kFloorUlps = 4 ulp per
+# update times the metric's scale: 1 rad; the motions' largest speed (300 m/s, high-dynamics) and height
+# (10 km, cruise) rounded up; the WGS84 semi-major axis for horizontal position.
+FLOOR_ULPS, EPS = 4, 2.0**-52
+SCALE = {"att_rad": 1.0, "heading_rad": 1.0, "vel_mps": 1e3, "horiz_m": 6378137.0, "vert_m": 1e4}
+
+
+def run(cmd, expect, what):
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != expect:
+        sys.exit(f"{what}: exit {p.returncode}, expected {expect}\n$ {' '.join(cmd)}\n{p.stdout}{p.stderr}")
+    return p
+
+
+def runs_of(results, name):
+    index = [k["index"] for k in results["kernels"] if k["name"] == name]
+    if not index:
+        sys.exit(f"results.json: no kernel {name}")
+    return {(r["case"], r["imu_rate"]): r for r in results["runs"] if r["kernel"] == index[0]}
+
+
+def numbers(run_row):
+    """name -> (value, rounding floor): the error statistics (the drifts are their finals over the run
+    time, the series their samples, so these stand for both)."""
+    floor = FLOOR_ULPS * EPS * max(1, run_row["updates"])
+    out = {}
+    for m in METRICS:
+        for s in ("max", "rms", "final"):
+            out[f"{m}.{s}"] = (run_row[m][s], floor * SCALE[m])
+    return out
+
+
+def compare(results, name, relative):
+    """Every number of every run of `name` against the seed's; returns (runs, the largest relative gap)."""
+    seed, mine = runs_of(results, "seed"), runs_of(results, name)
+    if set(seed) != set(mine):
+        sys.exit(f"{name}: runs {sorted(set(seed) ^ set(mine))} are not in both")
+    worst = worst_floor = 0.0
+    for key, s in seed.items():
+        m = mine[key]
+        if (s["updates"], s["finite"]) != (m["updates"], m["finite"]):
+            sys.exit(f"{name} {key}: updates/finite {m['updates']}/{m['finite']}, seed {s['updates']}/{s['finite']}")
+        a, b = numbers(s), numbers(m)
+        for f, (x, floor) in a.items():
+            y = b[f][0]
+            gap = abs(x - y)
+            if gap == 0:
+                continue
+            worst = max(worst, gap / max(abs(x), abs(y)))
+            worst_floor = max(worst_floor, gap / floor) if floor > 0 else math.inf
+            if gap > relative * max(abs(x), abs(y)) and (relative == 0 or gap > floor):
+                sys.exit(f"{name} case {key[0]} at {key[1]} Hz, {f}: {y!r}, seed {x!r} "
+                         f"({gap / max(abs(x), abs(y)):.3g} relative, {gap / floor:.3g} of the rounding floor)")
+    return len(seed), worst, worst_floor
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--cli", required=True)
+    ap.add_argument("--plugins", required=True, help="the examples' build directory")
+    ap.add_argument("--work", required=True)
+    a = ap.parse_args()
+    cli, w = a.cli, a.work
+    eigen, no_coning, lane = (os.path.join(a.plugins, f + ".so") for f in ("eigen_seed", "eigen_seed_no_coning", "lane_seed"))
+
+    listing = run([cli, "kernels", "--plugin", eigen, "--plugin", lane], 0, "kernels").stdout
+    for want in ("eigen-seed", "plugin-scalar " + eigen, "lane-seed", "plugin " + lane):
+        if want not in listing:
+            sys.exit(f"strapbench kernels --plugin: no '{want}' in\n{listing}")
+
+    out = os.path.join(w, "report")
+    run([cli, "report", "--quick", "--no-plots", "--kernels", "eigen-seed,lane-seed", "--plugin", eigen,
+         "--plugin", lane, "--out", out], 0, "report")
+    with open(os.path.join(out, "results.json")) as f:
+        results = json.load(f)
+    n, worst, floor = compare(results, "eigen-seed", RELATIVE)
+    print(f"eigen-seed: {n} runs, every error statistic within {RELATIVE:g} relative of the seed's or its "
+          f"rounding floor (largest gap {worst:.3g} relative, {floor:.3g} of the floor)")
+    n, _, _ = compare(results, "lane-seed", 0.0)
+    print(f"lane-seed: {n} runs, every number the seed's bit for bit")
+    kinds = {k["name"]: k for k in results["kernels"]}
+    if kinds["lane-seed"]["flops_per_update"] != kinds["seed"]["flops_per_update"]:
+        sys.exit(f"lane-seed census {kinds['lane-seed']['flops_per_update']}, seed {kinds['seed']['flops_per_update']}")
+    if kinds["eigen-seed"]["flops_per_update"] is not None or kinds["eigen-seed"]["kind"] != "plugin-scalar":
+        sys.exit(f"eigen-seed in results.json: {kinds['eigen-seed']}")
+    with open(os.path.join(out, "report.md")) as f:
+        md = f.read()
+    for want in ("eigen-seed (plugin-scalar)", "lane-seed (plugin)"):
+        if want not in md:
+            sys.exit(f"report.md: no '{want}'")
+
+    base = os.path.join(w, "eigen-seed-baseline.json")
+    run([cli, "gate", "accuracy", "--plugin", eigen, "--baseline", base, "--update"], 0, "gate --update")
+    with open(base) as f:
+        rows = json.load(f)["rows"]
+    if not rows or any(r["kernel"] != "eigen-seed" for r in rows):
+        sys.exit(f"{base}: expected eigen-seed's rows alone")
+    run([cli, "gate", "accuracy", "--plugin", eigen, "--baseline", base], 0, "gate, same plugin")
+    outcome = os.path.join(w, "gate-no-coning.json")
+    p = run([cli, "gate", "accuracy", "--plugin", no_coning, "--baseline", base, "--json", outcome], 1,
+            "gate, coning removed")
+    with open(outcome) as f:
+        moved = [m for m in json.load(f)["moved"] if m["change"] == "REGRESSION"]
+    coning = [m for m in moved if m["baseline"]["item"].startswith("coning") and m["baseline"]["metric"] == "att_max_rad"]
+    if not coning or not all(m["baseline"]["kernel"] == "eigen-seed" for m in moved):
+        sys.exit(f"gate without coning: the coning cases' attitude rows are not among the regressions\n{p.stdout}")
+    if not any(l.startswith("eigen-seed") and "REGRESSION" in l for l in p.stdout.splitlines()):
+        sys.exit(f"gate without coning: no regressed row named on its output\n{p.stdout}")
+    ratios = [m["ratio"] for m in coning]
+    print(f"gate: eigen-seed passes its own baseline ({len(rows)} rows); without coning it fails on "
+          f"{len(moved)} rows, the coning cases' attitude {min(ratios):.3g} to {max(ratios):.4g} times the baseline")
+
+    bad_dir = os.path.join(w, "bad-report")
+    not_a_plugin = os.path.join(w, "not-a-plugin.so")
+    with open(not_a_plugin, "w") as f:
+        f.write("text\n")
+    cases = [
+        ([cli, "report", "--quick", "--plugin", not_a_plugin, "--out", bad_dir], not_a_plugin, "not a loadable"),
+        ([cli, "report", "--quick", "--plugin", eigen, "--plugin", eigen, "--out", bad_dir], eigen, "taken"),
+        ([cli, "gate", "accuracy", "--plugin", eigen], "--plugin", "own baseline"),
+        ([cli, "kernels", "--plugin", os.path.join(w, "missing.so")], "missing.so", "not a loadable"),
+    ]
+    for cmd, names, says in cases:
+        p = run(cmd, 2, "bad input")
+        line = p.stderr.strip()
+        if names not in line or says not in line or "\n" in line:
+            sys.exit(f"bad input: expected one line naming {names!r} and saying {says!r}, got\n{p.stderr}")
+    if os.path.exists(bad_dir):
+        sys.exit(f"bad input: {bad_dir} was written")
+    print(f"bad input: {len(cases)} cases, each one line naming its file or option, exit 2, nothing written")
+
+
+if __name__ == "__main__":
+    main()
