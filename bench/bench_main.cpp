@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <memory>
 #include <span>
@@ -36,12 +37,14 @@
 #include "eigen_seed.hpp"
 #include "io_bench.hpp"
 #include "limits.hpp"
+#include "strapbench/batch/time_batch.hpp"
 #include "strapbench/convert/attitude.hpp"
 #include "strapbench/engine/catalogue_batches.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 #include "strapbench/montecarlo/driver.hpp"
 #include "strapbench/sensors/grades.hpp"
 #include "strapbench/validate/bench_json.hpp"
+#include "strapbench/validate/plugin.hpp"
 #include "targets.hpp"
 #include "workload.hpp"
 
@@ -299,13 +302,13 @@ void bm_divider_probe(benchmark::State& st, std::size_t n, OpCounts ops) {
 }
 
 void bm_eigen_seed(benchmark::State& st, std::size_t n, OpCounts ops) {
-  std::vector<baseline::EigenSeedState> init(n);
+  std::vector<eigen_seed::EigenSeedState> init(n);
   for (std::size_t i = 0; i < n; ++i) {
     const NavState<double> d = vehicle_initial(i);
-    init[i] = baseline::eigen_seed_initial(Eigen::Quaterniond(d.q_bn.w, d.q_bn.x, d.q_bn.y, d.q_bn.z),
-                                           Eigen::Vector3d(d.v_n.x, d.v_n.y, d.v_n.z), d.lat, d.lon, d.h);
+    init[i] = eigen_seed::eigen_seed_initial(Eigen::Quaterniond(d.q_bn.w, d.q_bn.x, d.q_bn.y, d.q_bn.z),
+                                             Eigen::Vector3d(d.v_n.x, d.v_n.y, d.v_n.z), d.lat, d.lon, d.h);
   }
-  std::vector<baseline::EigenSeedState> s = init;
+  std::vector<eigen_seed::EigenSeedState> s = init;
   const std::vector<Increment<double>>& in = aos_for(n, 1);
   Restarts restarts(1);
   for (auto _ : st) {
@@ -435,6 +438,81 @@ std::string nname(std::size_t n) {
   return "N:" + std::to_string(n);
 }
 
+// --- Plugins (--plugin FILE.so): their kernels beside the built-in code they stand for ---
+/// A plugin kernel on bm_scalar's workload: one call of the ABI per vehicle, each over its kEpochs updates.
+/// Against scalar/seed and eigen/seed, what the plugin route costs per step.
+void bm_plugin_scalar(benchmark::State& st, const strapbench_kernel_entry_v1& e, std::size_t n) {
+  const std::size_t per = kEpochs * std::size_t(e.samples);
+  const std::vector<NavState<double>> init = initial_states(n);
+  std::vector<NavState<double>> s = init;
+  const std::vector<Increment<double>>& in = aos_for(n, e.samples);
+  Restarts restarts(e.samples);
+  for (auto _ : st) {
+    restarts.tick(st, [&] { s = init; });
+    for (std::size_t v = 0; v < n; ++v)
+      e.run(&s[v], in.data() + v * per, per, nullptr, nullptr);
+    benchmark::DoNotOptimize(s.data());
+    benchmark::ClobberMemory();
+  }
+  if (!all_finite(s))
+    st.SkipWithError("non-finite vehicles in the benchmark workload");
+  const OpCounts none{};
+  set_counters(st, double(n * kEpochs), none, bytes_per_vstep(Order::vehicle_major, e.samples), 1);
+}
+
+/// The batch engine with one stream for every vehicle, vehicle-major (batch/time_batch.hpp), timed inside
+/// `time_ns` (ns per vehicle-step, one run): a plugin's engine and the same engine built in run this same
+/// code, so their ratio is the route's alone.
+template <class F>
+void bm_shared_batch(benchmark::State& st, std::size_t n, int threads, F&& time_ns) {
+  double total = 0;
+  for (auto _ : st) {
+    const double ns = time_ns();
+    total += ns;
+    st.SetIterationTime(ns * 1e-9 * double(n * kEpochs));
+  }
+  st.counters["ns/vstep"] = total / double(std::max<benchmark::IterationCount>(1, st.iterations()));
+  st.counters["threads"] = threads;
+}
+
+void add_manual(const std::string& name, const std::function<void(benchmark::State&)>& f) {
+  benchmark::RegisterBenchmark(name.c_str(), f)->UseManualTime()->Unit(benchmark::kMicrosecond);
+  g_preset.push_back(name);
+}
+
+/// Every loaded plugin kernel: scalar at N = 4096, and for a lane-generic one the shared-stream engine on
+/// 1 and 2 threads, with the built-in seed's shared-stream engine beside it (lane-seed's counterpart).
+void register_plugins() {
+  const std::vector<const strapbench_kernel_entry_v1*>& entries = validate::plugin_entries();
+  if (entries.empty())
+    return;
+  constexpr std::size_t n = 4096;
+  for (const strapbench_kernel_entry_v1* e : entries) {
+    const std::string base = "plugin/" + std::string(e->name) + "/";
+    add(base + "scalar/" + nname(n), true, [e](benchmark::State& st) { bm_plugin_scalar(st, *e, n); });
+    if (e->kind != STRAPBENCH_LANE_GENERIC)
+      continue;
+    for (int t = 1; t <= 2; ++t)
+      add_manual(base + "shared/vehicle/" + nname(n) + "/threads:" + std::to_string(t),
+                 [e, t](benchmark::State& st) {
+                   const std::vector<Increment<double>>& in = aos_for(n, e->samples);
+                   const NavState<double> init = vehicle_initial(0);
+                   bm_shared_batch(st, n, t, [&] {
+                     return e->time_batch(&init, in.data(), kEpochs * std::size_t(e->samples), n, t, 1);
+                   });
+                 });
+  }
+  for (int t = 1; t <= 2; ++t)
+    add_manual("shared/seed/vehicle/" + nname(n) + "/threads:" + std::to_string(t),
+               [t](benchmark::State& st) {
+                 const std::vector<Increment<double>>& in = aos_for(n, 1);
+                 const NavState<double> init = vehicle_initial(0);
+                 bm_shared_batch(st, n, t, [&] {
+                   return batch::best_batch_ns<SeedKernel>(std::span(in.data(), kEpochs), init, n, t, 1);
+                 });
+               });
+}
+
 void register_all(std::map<std::string, std::string>& context) {
   register_io_benchmarks();
   for (int t = 1; t <= 2; ++t) {
@@ -505,8 +583,9 @@ void register_all(std::map<std::string, std::string>& context) {
 /// The bench's own flags; every other argument (Google Benchmark's --benchmark_*) passes through to it.
 struct BenchFlags {
   bool skip_limits = false, full = false, targets = false;
-  std::string inject;             ///< --inject_slowdown=KERNEL:FRACTION
-  std::vector<std::string> rest;  ///< for benchmark::Initialize, argv[0] first
+  std::string inject;                ///< --inject_slowdown=KERNEL:FRACTION
+  std::vector<std::string> plugins;  ///< --plugin FILE.so, repeatable
+  std::vector<std::string> rest;     ///< for benchmark::Initialize, argv[0] first
 };
 
 /// Reads the bench's flags; false (after the message) when they are malformed: exit 2.
@@ -519,6 +598,9 @@ bool read_flags(int argc, char** argv, BenchFlags& flags) {
   app.add_option("--inject_slowdown", flags.inject, "KERNEL:FRACTION (see Injection)");
   app.add_flag("--full", flags.full, "the whole sweep instead of the preset");
   app.add_flag("--targets", flags.targets, "the speed targets (targets.hpp)");
+  app.add_option("--plugin", flags.plugins, "a kernel plugin: its kernels beside the built-in (repeatable)")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   std::vector<std::string> args;  // CLI11 takes them last first
   for (int i = argc - 1; i >= 1; --i)
     args.emplace_back(argv[i]);
@@ -564,8 +646,15 @@ int main(int argc, char** argv) {
   }
   if (!skip_limits)
     g_limits = measure_limits();
+  try {
+    strapbench::validate::load_plugins(flags.plugins);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "strapbench_bench: %s\n", e.what());
+    return 2;
+  }
   std::map<std::string, std::string> context;
   register_all(context);
+  register_plugins();
   if (!g_inject.kernel.empty() && !strapbench::find_kernel_info(g_inject.kernel)) {
     std::fprintf(stderr, "strapbench_bench: --inject_slowdown: no kernel named '%s'\n",
                  g_inject.kernel.c_str());
