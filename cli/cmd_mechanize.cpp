@@ -21,6 +21,8 @@
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 #include "strapbench/run/mechanize.hpp"
+#include "strapbench/validate/kernel_table.hpp"
+#include "strapbench/validate/plugin.hpp"
 
 namespace strapbench::cli {
 
@@ -52,13 +54,14 @@ struct MechanizeOptions {
   std::optional<double> max_memory;
   GpsStartOption gps_start;
   GravityOption gravity;
+  PluginOption plugins;
 
   void add(CLI::App& app) {
     imu.add(app, "");
     app.get_option("--imu")->required();
     init.add(app, "", "initial state from the first line of a navigation file (e.g. a reference truth file)");
     init.add_max_height(app);
-    add_kernel(app, kernel);
+    add_kernel(app, kernel, true);
     add_text(app, "--out", out,
              "output navigation file (default: standard output), written only when complete; a FILE.npy is "
              "written as NumPy's rows x 10 float64")
@@ -72,6 +75,7 @@ struct MechanizeOptions {
     add_max_memory(app, max_memory, "an input");
     gps_start.add(app);
     gravity.add(app);
+    plugins.add(app);
   }
 };
 
@@ -200,12 +204,12 @@ struct SamplesUsed {
   std::size_t read = 0, used = 0;
 };
 
-/// Kernel K over the stream from `init`, chunk by chunk: each chunk's epochs to the track, each update's
-/// rotation to the validity count.
-template <class K>
-SamplesUsed mechanize_stream(io::ImuStream& imu, const io::NavRecord& init, bool history, Track& track,
-                             ValidityCount& validity) {
-  constexpr std::size_t N = K::kSamples;
+/// A kernel of N samples per update, `run(s, samples, on_epoch)` (the scalar driver or a plugin's run),
+/// over the stream from `init`, chunk by chunk: each chunk's epochs to the track, each update's rotation
+/// to the validity count.
+template <class Run>
+SamplesUsed mechanize_stream(std::size_t N, Run&& run, io::ImuStream& imu, const io::NavRecord& init,
+                             bool history, Track& track, ValidityCount& validity) {
   // Room for a chunk's samples and epochs from the start: the buffers are reused, never regrown.
   constexpr std::size_t kChunkSamples = io::ImuStream::kChunkBytes / sizeof(io::ImuRecord) + 64;
   NavState<double> s = io::to_state(init);
@@ -231,7 +235,7 @@ SamplesUsed mechanize_stream(io::ImuStream& imu, const io::NavRecord& init, bool
       times.push_back(r.t);
       t_prev = r.t;
     }
-    const std::size_t used = mechanize<K>(s, samples, [&](std::size_t last, const NavState<double>& st) {
+    const std::size_t used = run(s, samples, [&](std::size_t last, const NavState<double>& st) {
       validity(std::span(samples).subspan(last + 1 - N, N), times[last]);
       chunk.push_back(io::nav_parts(times[last], st));
     });
@@ -262,7 +266,9 @@ int cmd_mechanize(int argc, char** argv, int first) {
   opts.gravity.apply();
   const MemoryLimit limit = MemoryLimit::from(opts.max_memory);
   opts.init.check();
-  const KernelInfo& info = io::require_kernel(opts.kernel, "--kernel");
+  validate::load_plugins(opts.plugins.files);
+  const validate::KernelEntry& entry = validate::loaded_kernel(opts.kernel);
+  const KernelInfo& info = *entry.info;
 
   const io::NavRecord init = init_text ? io::parse_nav_record(*init_text, "--init")
                                        : io::read_first_nav_record(*opts.init.init_file, clock, init_format);
@@ -284,7 +290,20 @@ int cmd_mechanize(int argc, char** argv, int first) {
   Track track(init, info, imu_path, out, out_format, clock, epochs);
   ValidityCount validity(info);
   SamplesUsed n;
-  with_kernel(opts.kernel, [&]<class K>() { n = mechanize_stream<K>(imu, init, history, track, validity); });
+  if (entry.run) {  // a plugin's kernel, through its ABI
+    n = mechanize_stream(
+        N,
+        [&](NavState<double>& s, auto samples, auto&& f) {
+          return entry.run(s, samples, validate::EpochFn(f));
+        },
+        imu, init, history, track, validity);
+  } else {
+    with_kernel(opts.kernel, [&]<class K>() {
+      n = mechanize_stream(
+          N, [](NavState<double>& s, auto samples, auto&& f) { return mechanize<K>(s, samples, f); }, imu,
+          init, history, track, validity);
+    });
+  }
   if (history && n.read == 0)
     throw io::InputError(imu_path + ": only the history record at t0; no sample after it to mechanize");
   validity.warn(n.used / N);

@@ -270,7 +270,14 @@ CLI::Option* add_read_format(CLI::App& app, const std::string& name, std::string
       ->capture_default_str();
 }
 
-CLI::Option* add_kernel(CLI::App& app, std::string& kernel) {
+CLI::Option* add_kernel(CLI::App& app, std::string& kernel, bool with_plugins) {
+  if (with_plugins)
+    return app
+        .add_option("--kernel", kernel,
+                    "kernel of the catalogue or of a --plugin (`strapbench kernels [--plugin FILE.so]` lists "
+                    "them)")
+        ->type_name("NAME")
+        ->capture_default_str();
   return app.add_option("--kernel", kernel, "catalogue kernel (`strapbench kernels` lists them)")
       ->type_name("NAME")
       ->check(io_check("--kernel",

@@ -60,7 +60,9 @@ CLI::Option* add_text(CLI::App& app, const std::string& name, std::optional<std:
 CLI::Option* add_read_format(CLI::App& app, const std::string& name, std::string& format,
                              const std::string& help);
 /// --kernel NAME: a catalogue kernel (default seed).
-CLI::Option* add_kernel(CLI::App& app, std::string& kernel);
+/// --kernel NAME, checked against the catalogue when parsed; `with_plugins`: the command loads --plugin
+/// first and checks the name itself afterwards (loaded_kernel).
+CLI::Option* add_kernel(CLI::App& app, std::string& kernel, bool with_plugins = false);
 /// --threads T: OpenMP threads, at least `low`; `help` says what the default means.
 CLI::Option* add_threads(CLI::App& app, int& threads, int low, const std::string& help);
 /// --max-memory GB: the run's memory limit (default: MemAvailable).

@@ -130,6 +130,26 @@ def main():
     print(f"gate: eigen-seed passes its own baseline ({len(rows)} rows); without coning it fails on "
           f"{len(moved)} rows, the coning cases' attitude {min(ratios):.3g} to {max(ratios):.4g} times the baseline")
 
+    ref = os.path.join(w, "flight")
+    run([cli, "reference", "flight", "--rate", "200", "--duration", "5", "--out", ref], 0, "reference")
+    tracks = {}
+    for name, plugin in (("seed", None), ("lane-seed", lane), ("eigen-seed", eigen)):
+        out_nav = os.path.join(ref, name + ".nav")
+        cmd = [cli, "mechanize", "--imu", os.path.join(ref, "imu.txt"), "--init-file",
+               os.path.join(ref, "truth.txt"), "--kernel", name, "--out", out_nav]
+        run(cmd + (["--plugin", plugin] if plugin else []), 0, "mechanize --kernel " + name)
+        with open(out_nav) as f:
+            tracks[name] = [[float(x) for x in l.split()] for l in f if not l.startswith("#")]
+    if tracks["lane-seed"] != tracks["seed"]:
+        sys.exit("mechanize: lane-seed's track is not the seed's")
+    if len(tracks["eigen-seed"]) != len(tracks["seed"]):
+        sys.exit("mechanize: eigen-seed's track has another number of epochs than the seed's")
+    gap = max(abs(a - b) for r, q in zip(tracks["seed"], tracks["eigen-seed"]) for a, b in zip(r[:4], q[:4]))
+    if gap > 1e-9:  # time [s], lat, lon [deg], h [m]: rounding, 1e-9 deg is 0.1 mm
+        sys.exit(f"mechanize: eigen-seed's position {gap:.3g} from the seed's")
+    print(f"mechanize --plugin: lane-seed's {len(tracks['seed'])} epochs the seed's exactly, eigen-seed's "
+          f"time and position within {gap:.2g}")
+
     bad_dir = os.path.join(w, "bad-report")
     not_a_plugin = os.path.join(w, "not-a-plugin.so")
     with open(not_a_plugin, "w") as f:

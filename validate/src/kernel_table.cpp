@@ -28,7 +28,8 @@ std::vector<KernelEntry> catalogue_entries() {
                  .census = census[i],
                  .has_census = true,
                  .time_scalar_ns = timing[i],
-                 .time_batch_ns = batch_timing[i]});
+                 .time_batch_ns = batch_timing[i],
+                 .run = {}});
     ++i;
   });
   return t;
@@ -59,6 +60,14 @@ const char* kind_name(KernelKind k) {
 
 const std::vector<KernelEntry>& kernel_table() {
   return table();
+}
+
+const KernelEntry& loaded_kernel(std::string_view name) {
+  for (const KernelEntry& k : table())
+    if (k.info->name == name)
+      return k;
+  // The words of io::require_kernel, which the Python module's routes give too.
+  throw io::InputError("--kernel: unknown kernel '" + std::string(name) + "' (see `strapbench kernels`)");
 }
 
 void add_kernel(KernelEntry e) {

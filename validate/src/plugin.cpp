@@ -99,8 +99,7 @@ void check_entry(const std::string& path, const Entry& e, unsigned index) {
 
 /// The state of one scalar run through the ABI: the callback's context.
 struct ScalarRun {
-  const Reference* ref;
-  std::function<void(std::size_t, const NavState<double>&)> on_epoch;
+  const EpochFn* on_epoch;
   std::size_t expected_next;  ///< the last sample the next update must end on
   std::size_t step;
   bool out_of_order = false;
@@ -113,16 +112,15 @@ void scalar_epoch(void* ctx, std::size_t last, const void* state) {
     return;
   }
   r.expected_next += r.step;
-  r.on_epoch(last, *static_cast<const NavState<double>*>(state));
+  (*r.on_epoch)(last, *static_cast<const NavState<double>*>(state));
 }
 
-/// One run of `e` over `ref`'s samples, through the ABI.
-template <class F>
-std::size_t run_through(const Entry& e, const std::string& path, const Reference& ref, NavState<double>& s,
-                        F&& on_epoch) {
-  const std::size_t n = ref.samples.size(), N = std::size_t(e.samples);
-  ScalarRun r{&ref, on_epoch, N - 1, N};
-  const std::size_t used = e.run(&s, ref.samples.data(), n, &scalar_epoch, &r);
+/// One run of `e` over `samples` from s, through the ABI; its updates must come in order, each N on.
+std::size_t run_through(const Entry& e, const std::string& path, std::span<const Increment<double>> samples,
+                        NavState<double>& s, const EpochFn& on_epoch) {
+  const std::size_t n = samples.size(), N = std::size_t(e.samples);
+  ScalarRun r{&on_epoch, N - 1, N};
+  const std::size_t used = e.run(&s, samples.data(), n, &scalar_epoch, &r);
   if (r.out_of_order || used > n || used % N != 0 || (used > 0 && r.expected_next != used + N - 1))
     fail(path, "kernel '" + std::string(e.name) + "' reported its updates out of order or past the " +
                    std::to_string(n) + " samples it was given");
@@ -181,28 +179,31 @@ KernelEntry entry_of(const Entry& e, const std::string& path, std::deque<KernelI
                    .max_phi = e.max_phi,
                    .pole_distance_m = e.pole_distance_m});
   const bool lanes = e.kind == STRAPBENCH_LANE_GENERIC;
-  KernelEntry k{.info = &infos.back(),
-                .kind = lanes ? KernelKind::plugin : KernelKind::plugin_scalar,
-                .origin = path,
-                .rotation_exact = e.rotation_exact != 0,
-                .nav =
-                    [&e, path](const Reference& ref, int series_points) {
-                      return nav_metrics_of_run(ref, long(ref.samples.size()) / e.samples, series_points,
-                                                [&](NavState<double>& s, auto&& on_epoch) {
-                                                  return run_through(e, path, ref, s, on_epoch);
-                                                });
-                    },
-                .nav_lanes = {},
-                .algorithm = {},  // needs the kernel's parts (kernel_table.hpp)
-                .census = {e.census_flops, e.census_transcendentals},
-                .has_census = e.census_flops >= 0,
-                .time_scalar_ns =
-                    [&e](const Reference& ref, int repeats) {
-                      return best_scalar_ns(ref, repeats, e.samples, [&](NavState<double>& s) {
-                        return e.run(&s, ref.samples.data(), ref.samples.size(), nullptr, nullptr);
-                      });
-                    },
-                .time_batch_ns = {}};
+  KernelEntry k{
+      .info = &infos.back(),
+      .kind = lanes ? KernelKind::plugin : KernelKind::plugin_scalar,
+      .origin = path,
+      .rotation_exact = e.rotation_exact != 0,
+      .nav =
+          [&e, path](const Reference& ref, int series_points) {
+            return nav_metrics_of_run(ref, long(ref.samples.size()) / e.samples, series_points,
+                                      [&](NavState<double>& s, auto&& on_epoch) {
+                                        return run_through(e, path, ref.samples, s, EpochFn(on_epoch));
+                                      });
+          },
+      .nav_lanes = {},
+      .algorithm = {},  // needs the kernel's parts (kernel_table.hpp)
+      .census = {e.census_flops, e.census_transcendentals},
+      .has_census = e.census_flops >= 0,
+      .time_scalar_ns =
+          [&e](const Reference& ref, int repeats) {
+            return best_scalar_ns(ref, repeats, e.samples, [&](NavState<double>& s) {
+              return e.run(&s, ref.samples.data(), ref.samples.size(), nullptr, nullptr);
+            });
+          },
+      .time_batch_ns = {},
+      .run = [&e, path](NavState<double>& s, std::span<const Increment<double>> samples,
+                        const EpochFn& on_epoch) { return run_through(e, path, samples, s, on_epoch); }};
   if (lanes) {
     k.nav_lanes = [&e](std::span<const Reference* const> refs, int series_points) {
       return lanes_through(e, refs, series_points);

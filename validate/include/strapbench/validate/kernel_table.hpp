@@ -10,6 +10,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "strapbench/kernels/kernel_info.hpp"
@@ -32,6 +33,9 @@ enum class KernelKind {
 /// "catalogue", "plugin", "plugin-scalar": in listings, report.md and results.json.
 const char* kind_name(KernelKind k);
 
+/// Called after each navigation update with the index of its last sample and the state after it.
+using EpochFn = std::function<void(std::size_t last_sample, const NavState<double>&)>;
+
 struct KernelEntry {
   const KernelInfo* info;
   KernelKind kind = KernelKind::catalogue;
@@ -51,6 +55,10 @@ struct KernelEntry {
   /// Batched time per vehicle-step [ns]: the batch engine, one thread, a few packs of vehicles each fed
   /// `ref`'s stream, best of `repeats` runs (not deterministic). Empty without a batch engine.
   std::function<double(const Reference& ref, int repeats)> time_batch_ns;
+  /// Loaded kernels only (the catalogue's run through with_kernel, inlined): steps s through the whole
+  /// updates of `samples`, on_epoch after each; returns the samples used. For `mechanize`.
+  std::function<std::size_t(NavState<double>& s, std::span<const Increment<double>> samples, const EpochFn&)>
+      run;
 };
 
 /// Packs of vehicles in KernelEntry::time_batch_ns: few enough for a short reference's stream to stay in
@@ -59,6 +67,9 @@ inline constexpr std::size_t kBatchTimingPacks = 4;
 
 /// The catalogue in its order, then the loaded kernels in the order they were added.
 const std::vector<KernelEntry>& kernel_table();
+
+/// The kernel named `name` (catalogue or loaded); io::InputError naming --kernel otherwise.
+const KernelEntry& loaded_kernel(std::string_view name);
 
 /// Adds a loaded kernel; throws io::InputError when its name is taken, naming both sources. Not while a
 /// run reads the table (the CLI adds before it starts).
