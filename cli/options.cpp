@@ -422,7 +422,9 @@ void GravityOption::add(CLI::App& app) {
     known += (known.empty() ? "" : ", ") + std::string(m.name);
   app.add_option("--gravity", name,
                  "normal-gravity model of the run, for the kernels and the reference generator alike: wgs84 "
-                 "(NIMA TR8350.2 eq. 4-1 x 4-3), grs80-series (Moritz 1980, as KF-GINS), somigliana-free-air "
+                 "(NIMA TR8350.2 eq. 4-1 x 4-3), grs80-series (Moritz 1980 cut after sin^4), kf-gins "
+                 "(KF-GINS earth.h: "
+                 "Moritz to sin^8, its height terms), somigliana-free-air "
                  "(Somigliana x (1 - 2h/a), as pyins)")
       ->type_name("NAME")
       ->check(CLI::Validator(

@@ -45,9 +45,9 @@ TEST(GravityModels, DefaultIsWgs84AndEachNameIsFound) {
   EXPECT_FALSE(wgs84::find_gravity_model("WGS84").has_value());  // names are exact
 }
 
-// KF-GINS's form of the GRS80 series (earth.h): 9.7803267715 (1 + 0.0052790414 s² + 0.0000232718 s⁴)
+// The GRS80 series cut after sin⁴φ: 9.7803267715 (1 + 0.0052790414 s² + 0.0000232718 s⁴)
 // + (4.3977311e-9 s² − 3.0876910891e-6) h + 7.211e-13 h². γ_e is GRS80's (Moritz 1980: 9.7803267715).
-TEST(GravityModels, Grs80SeriesIsKfGinsFormulaAndMoritzsSeriesTruncated) {
+TEST(GravityModels, Grs80SeriesIsMoritzsSeriesTruncated) {
   const ModelScope scope(wgs84::GravityModel::grs80_series);
   expect_rows(
       "grs80-series",
@@ -60,6 +60,25 @@ TEST(GravityModels, Grs80SeriesIsKfGinsFormulaAndMoritzsSeriesTruncated) {
   EXPECT_NEAR(pole, 9.8321863685 - 9.7803267715 * (1.262e-7 + 7e-10), 5e-10);
   // GRS80's γ_e lies 1.4356e-6 m/s² above WGS84's (9.7803253359): the models differ by that at the equator.
   EXPECT_NEAR(wgs84::gravity(0.0, 0.0) - wgs84::gravity_wgs84_from_sin(0.0, 0.0), 1.4356e-6, 1e-14);
+}
+
+// KF-GINS (src/common/earth.h, Earth::gravity): 9.7803267715 (1 + 0.0052790414 s² + 0.0000232718 s⁴ +
+// 0.0000001262 s⁶ + 0.0000000007 s⁸) − (3.0877e-6 − 4.3e-9 s²) h + 0.72e-12 h². On the ellipsoid it is
+// Moritz's series, which GRS80's published γ_45 = 9.806199203 and γ_p = 9.8321863685 (Moritz 1980) check
+// to its 1e-10; and it lies 1.55e-7 m/s² above grs80-series at 45° (the gap issue 36 measured).
+TEST(GravityModels, KfGinsIsItsFormulaAndMoritzsFullSeries) {
+  const ModelScope scope(wgs84::GravityModel::kf_gins);
+  expect_rows("kf-gins",
+              {Row{0.0, 0.0, 9.7803267715}, Row{90.0, 0.0, 9.83218636836430513715},
+               Row{45.0, 0.0, 9.806199202630822785}, Row{45.0, 1300.0, 9.802189204430822785},
+               Row{45.0, 10000.0, 9.775415702630822785}, Row{0.0, 10000.0, 9.7495217715},
+               Row{90.0, 10000.0, 9.80142436836430513715}},
+              2e-14);
+  EXPECT_NEAR(wgs84::gravity(45.0 * kDeg, 0.0), 9.806199203, 1e-9);
+  EXPECT_NEAR(wgs84::gravity(90.0 * kDeg, 0.0), 9.8321863685, 1e-9);
+  const double s = std::sin(45.0 * kDeg);
+  EXPECT_NEAR(wgs84::gravity_kf_gins_from_sin(s, 0.0) - wgs84::gravity_grs80_series_from_sin(s, 0.0),
+              1.547125e-7, 1e-12);
 }
 
 // pyins (earth.gravity): Somigliana with TR8350.2's γ_e, k, e² times (1 − 2h/a).

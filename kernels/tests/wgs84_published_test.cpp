@@ -95,8 +95,9 @@ TEST(Wgs84Published, KernelsSeriesRadiiAndReciprocalsMatchThe50DigitValues) {
     std::snprintf(name, sizeof name, "series R_M(%g) [m]", r.lat_deg);
     expect_published(name, e.radii.R_M, r.R_M, 2e-8);
     EXPECT_NEAR(e.inv_b * r.R_M, 1.0, 8 * 1.1e-16) << r.lat_deg;
-    if (r.lat_deg < 90.0)  // cos 90° is 6e-17 in double: 1/((R_N + h) cos φ) is then ~2.6e9 and means nothing
+    if (r.lat_deg < 90.0) {  // cos 90° is 6e-17 in double: 1/((R_N + h) cos φ) is then ~2.6e9, meaningless
       EXPECT_NEAR(e.inv_ac * r.R_N * std::cos(lat), 1.0, 8 * 1.1e-16) << r.lat_deg;
+    }
   }
   // The series itself against (1 − e² s²)^{−1/2} in long double over the whole range of sin φ.
   double worst = 0.0;

@@ -127,14 +127,26 @@ inline T gravity_wgs84_from_sin(const T& sin_lat, const T& h) {
   return mul_add(gamma_0, h * mul_add(T(kGammaH3), h, mul_add(T(kGammaH2), s2, T(kGammaH1))), gamma_0);
 }
 
-/// The GRS80 series (GravityModel::grs80_series): its truncation after sin⁴φ leaves out Moritz's
-/// 1.262e-7 sin⁶φ term, 1.2e-6 m/s² at the poles, and GRS80's γ_e is 1.4e-6 m/s² above WGS84's.
+/// The GRS80 series cut after sin⁴φ (GravityModel::grs80_series): the cut leaves out Moritz's 1.262e-7
+/// sin⁶φ term, 1.2e-6 m/s² at the poles, and GRS80's γ_e is 1.4e-6 m/s² above WGS84's.
 template <class T>
 inline T gravity_grs80_series_from_sin(const T& sin_lat, const T& h) {
   const T s2 = sin_lat * sin_lat;
   const T gamma_0 =
       mul_add(T(9.7803267715), s2 * mul_add(T(0.0000232718), s2, T(0.0052790414)), T(9.7803267715));
   return mul_add(h, mul_add(T(7.211e-13), h, mul_add(T(4.3977311e-9), s2, T(-3.0876910891e-6))), gamma_0);
+}
+
+/// KF-GINS's normal gravity (GravityModel::kf_gins, gravity_model.hpp): Moritz's series to sin⁸φ, whose
+/// relative error against Somigliana's closed form with GRS80's constants is ~1e-10, and KF-GINS's height
+/// terms.
+template <class T>
+inline T gravity_kf_gins_from_sin(const T& sin_lat, const T& h) {
+  const T s2 = sin_lat * sin_lat;
+  const T series = mul_add(s2, mul_add(s2, mul_add(s2, T(0.0000000007), T(0.0000001262)), T(0.0000232718)),
+                           T(0.0052790414));
+  const T gamma_0 = mul_add(T(9.7803267715), s2 * series, T(9.7803267715));
+  return mul_add(h, mul_add(T(0.72e-12), h, mul_add(T(4.3e-9), s2, T(-3.0877e-6))), gamma_0);
 }
 
 /// Somigliana × (1 − 2h/a) (GravityModel::somigliana_free_air): it leaves out the standard's (f + m − 2f
@@ -154,6 +166,8 @@ inline T gravity_from_sin(const T& sin_lat, const T& h) {
   const GravityModel model = gravity_model();
   if (model == GravityModel::wgs84) [[likely]]
     return gravity_wgs84_from_sin(sin_lat, h);
+  if (model == GravityModel::kf_gins)
+    return gravity_kf_gins_from_sin(sin_lat, h);
   return model == GravityModel::grs80_series ? gravity_grs80_series_from_sin(sin_lat, h)
                                              : gravity_somigliana_free_air_from_sin(sin_lat, h);
 }
