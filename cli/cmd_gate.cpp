@@ -26,6 +26,7 @@
 #include "strapbench/io/text_table.hpp"
 #include "strapbench/validate/kernel_table.hpp"
 #include "strapbench/validate/plugin.hpp"
+#include "strapbench/validate/program_kernel.hpp"
 
 namespace strapbench::cli {
 
@@ -34,7 +35,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kAccuracyUsage =
-    "strapbench gate accuracy [--baseline FILE] [--update] [--json FILE] [--kernels A,B] [--plugin FILE.so]";
+    "strapbench gate accuracy [--baseline FILE] [--update] [--json FILE] [--kernels A,B] [--plugin FILE.so]\n"
+    "                            [--program NAME=COMMAND]";
 constexpr const char* kWorkUsage =
     "strapbench gate work [--probe FILE] [--baseline FILE] [--update] [--json FILE] [--kernels A,B]\n"
     "                            [--census-only] [--valgrind FILE] [--jobs N]";
@@ -43,7 +45,8 @@ constexpr const char* kSpeedUsage =
 constexpr const char* kAbout =
     "  accuracy: every catalogue kernel on 9 motion cases at 100 to 800 Hz against the committed errors\n"
     "            (default ci/baselines/accuracy.json); fails when an error grew beyond 1e-9 relative plus\n"
-    "            its rounding floor. With --plugin: the plugin's kernels against --baseline, their own.\n"
+    "            its rounding floor. With --plugin or --program: those kernels against --baseline, their "
+    "own.\n"
     "  work:     operation census and cachegrind instructions per vehicle-step, scalar and batched (default\n"
     "            ci/baselines/work.json, probe build at x86-64-v3: Valgrind cannot decode AVX-512); fails on "
     "a\n"
@@ -158,15 +161,17 @@ int gate_accuracy(int argc, char** argv, int first) {
   if (!parse(*app, argc, argv, first))
     return print_help(*app);
   // The loaded kernels go against their own baseline: the committed one holds the catalogue's rows.
-  if (!g.plugins.files.empty() && app->count("--baseline") == 0)
-    throw io::InputError("--plugin: give your kernels' own baseline (--baseline FILE; --update writes it)");
+  if (g.plugins.any() && app->count("--baseline") == 0)
+    throw io::InputError(std::string(g.plugins.files.empty() ? "--program" : "--plugin") +
+                         ": give your kernels' own baseline (--baseline FILE; --update writes it)");
   validate::load_plugins(g.plugins.files);
+  validate::load_programs(g.plugins.programs, g.plugins.program_timeout);
   const auto& table = validate::kernel_table();
   std::vector<std::string> catalogue;
   for (const auto& k : table)
     catalogue.emplace_back(k.info->name);
   std::vector<std::string> subset = checked_subset(g.kernels, catalogue);
-  if (subset.empty() && !g.plugins.files.empty())  // by default the loaded kernels alone
+  if (subset.empty() && g.plugins.any())  // by default the loaded kernels alone
     for (const auto& k : table)
       if (k.kind != validate::KernelKind::catalogue)
         subset.emplace_back(k.info->name);

@@ -25,6 +25,7 @@
 #include "strapbench/validate/matrix.hpp"
 #include "strapbench/validate/plugin.hpp"
 #include "strapbench/validate/polar_table.hpp"
+#include "strapbench/validate/program_kernel.hpp"
 #include "strapbench/validate/reference_set.hpp"
 #include "strapbench/validate/report_files.hpp"
 
@@ -38,8 +39,8 @@ constexpr const char* kUsage =
     "strapbench report --out DIR [--quick | --full] [--kernels NAME,...] [--no-plots]\n"
     "                         [--bench-json FILE]";
 constexpr const char* kDescription =
-    "Every catalogue kernel (and every --plugin's) x motion cases x rates against exact references; writes "
-    "DIR/report.md,\n"
+    "Every catalogue kernel (and every --plugin's and --program's) x motion cases x rates against exact "
+    "references; writes DIR/report.md,\n"
     "DIR/results.json (deterministic), DIR/runs.csv, orders.csv, closed_forms.csv, sculling_forms.csv,\n"
     "DIR/cost.json (timings) and DIR/plot_*.png (validate/plot_report.py with /usr/bin/python3 and "
     "matplotlib).";
@@ -197,6 +198,7 @@ int cmd_report(int argc, char** argv, int first) {
   const std::string& dir = opts.out;
   opts.gravity.apply();
   validate::load_plugins(opts.plugins.files);
+  validate::load_programs(opts.plugins.programs, opts.plugins.program_timeout);
   if (opts.quick && opts.full)
     throw io::InputError("--quick and --full: give one of them, not both");
   if (dir.empty())

@@ -440,6 +440,22 @@ void PluginOption::add(CLI::App& app) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->group("Your own kernels");
+  app.add_option(
+         "--program", programs,
+         "an external program as a kernel, NAME=COMMAND (one argument: quote it), run once per reference "
+         "without a shell; COMMAND's placeholders {imu} {init} {out} {rate} {case} are replaced by the IMU "
+         "file it reads, the initial state, the navigation file it writes (one line per update), the IMU "
+         "rate "
+         "and the case's name; repeatable")
+      ->type_name("NAME=COMMAND")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->group("Your own kernels");
+  app.add_option("--program-timeout", program_timeout,
+                 "seconds a --program may take per run before it is killed (its run a finding)")
+      ->type_name("SECONDS")
+      ->capture_default_str()
+      ->group("Your own kernels");
 }
 
 void GpsStartOption::add(CLI::App& app, const std::string& default_help) {

@@ -126,8 +126,14 @@ struct GravityOption {
 
 /// --plugin FILE, repeatable: kernels from shared libraries beside the catalogue (validate/plugin.hpp;
 /// kernels/README.md, "Testing your own mechanization").
+/// --program NAME=COMMAND, repeatable, and --program-timeout: external programs as kernels
+/// (validate/program_kernel.hpp).
 struct PluginOption {
   std::vector<std::string> files;
+  std::vector<std::string> programs;
+  double program_timeout = 60.0;
+
+  bool any() const { return !files.empty() || !programs.empty(); }
 
   void add(CLI::App& app);
 };

@@ -40,7 +40,9 @@ std::vector<KernelEntry>& table() {
 }
 
 std::string source_of(const KernelEntry& e) {
-  return e.kind == KernelKind::catalogue ? std::string("the catalogue") : "plugin " + e.origin;
+  if (e.kind == KernelKind::catalogue)
+    return "the catalogue";
+  return (e.kind == KernelKind::program ? "--program " : "plugin ") + e.origin;
 }
 
 }  // namespace
@@ -53,6 +55,8 @@ const char* kind_name(KernelKind k) {
       return "plugin";
     case KernelKind::plugin_scalar:
       return "plugin-scalar";
+    case KernelKind::program:
+      return "program";
   }
   return "?";
 }

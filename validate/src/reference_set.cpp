@@ -39,7 +39,8 @@ Reference& ReferenceSet::get(const std::string& motion, const std::string& param
     ref->t.push_back(r.t);
     ref->truth.push_back(truth_epoch(r));
   }
-  ref->initial = io::to_state(data.truth.front());
+  ref->initial_record = data.truth.front();
+  ref->initial = io::to_state(ref->initial_record);
   slot = std::move(ref);
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return *slot;

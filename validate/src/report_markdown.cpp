@@ -76,6 +76,18 @@ void matrix_section(std::string& o, const MatrixResults& m) {
          f("%g", c.duration) + " | " + f("%g", c.t0) + " | " + c.what + " |\n";
 }
 
+/// The runs of external kernels that failed (program_kernel.hpp: NavMetrics::problem), each with its reason;
+/// nothing when none did.
+void failed_runs_list(std::string& o, const MatrixResults& m, const std::vector<const RunResult*>& diverged) {
+  std::string list;
+  for (const RunResult* r : diverged)
+    if (!r->nav.problem.empty())
+      list += "- " + name(r->kernel) + ", " + m.spec.cases[r->case_index].id + " at " + hz(r->imu_rate) +
+              " Hz: " + r->nav.problem + "\n";
+  if (!list.empty())
+    o += "\nWhy the external kernels' runs among them failed (their rows count as non-finite):\n\n" + list;
+}
+
 /// Non-finite runs: a finding about a kernel (its error is unbounded there), said before any table.
 void diverged_section(std::string& o, const MatrixResults& m) {
   std::vector<const RunResult*> diverged;
@@ -94,6 +106,7 @@ void diverged_section(std::string& o, const MatrixResults& m) {
   for (const RunResult* r : diverged)
     o += "| " + name(r->kernel) + " | " + m.spec.cases[r->case_index].id + " | " + hz(r->imu_rate) + " | " +
          f("%.6g", r->nav.nonfinite_t) + " | " + f("%g", kernel_table()[r->kernel].info->max_phi) + " |\n";
+  failed_runs_list(o, m, diverged);
 }
 
 /// One headline row: case `c`'s seed against its best runs at rate `r0` of the view (0: IMU rate, 1: update

@@ -146,6 +146,8 @@ io::Json run_json(const RunResult& r) {
                   {"heading_deg_h", n.heading_drift_deg_h},
                   {"vel_mps_h", n.vel_drift_mps_h},
                   {"horiz_m_h", n.horiz_drift_m_h}}}};
+  if (!n.problem.empty())
+    j["problem"] = n.problem;  // an external kernel's failed run (program_kernel.hpp)
   if (r.has_algorithm)
     j["algorithm"] = algorithm_json(r.algorithm);
   if (!n.series.empty()) {
@@ -301,14 +303,22 @@ std::string cost_json(const MatrixResults& m, const Timing& t) {
               {"scalar_ns_per_sample", ns / table[k].info->samples},
               {"batch_ns_per_update", nb},
               {"flops_per_update", table[k].census.flops}};
+    const bool program = table[k].kind == KernelKind::program;
     if (!table[k].has_census) {
       e["flops_per_update"] = nullptr;
-      e["flops_per_update_null_reason"] = "not counted: a scalar-only kernel has no lane-generic step";
+      e["flops_per_update_null_reason"] = program
+                                              ? "not counted: an external program"
+                                              : "not counted: a scalar-only kernel has no lane-generic step";
     }
     if (!table[k].time_batch_ns) {
       e["batch_ns_per_update"] = nullptr;
-      e["batch_ns_per_update_null_reason"] = "no batch engine: a scalar-only kernel";
+      e["batch_ns_per_update_null_reason"] =
+          program ? "no batch engine: an external program" : "no batch engine: a scalar-only kernel";
     }
+    if (program)
+      e["scalar_time"] =
+          "process CPU time of the program (user + system, wait4), its startup and file reading and writing "
+          "included, per navigation update; best of the runs; not comparable with in-process timings";
     if (t.have_bench_json) {
       const BenchTime& s = t.bench.scalar[k];
       const BenchTime& b = t.bench.batch[k];

@@ -28,14 +28,15 @@ enum class KernelKind {
   catalogue,  ///< compiled into strapbench
   plugin,     ///< a lane-generic kernel of a shared library (--plugin): batch engine and census as built in
   plugin_scalar,  ///< a scalar-only kernel of a shared library: no batch engine, no census
+  program,        ///< an external program (--program): run once per reference, timed by its CPU time
 };
-/// "catalogue", "plugin", "plugin-scalar": in listings, report.md and results.json.
+/// "catalogue", "plugin", "plugin-scalar", "program": in listings, report.md and results.json.
 const char* kind_name(KernelKind k);
 
 struct KernelEntry {
   const KernelInfo* info;
   KernelKind kind = KernelKind::catalogue;
-  std::string origin;   ///< the plugin's file; empty for the catalogue
+  std::string origin;   ///< the plugin's file or the program's command; empty for the catalogue
   bool rotation_exact;  ///< the velocity algorithm's rotation term is exact for constant ω, f (Savage 1998)
   std::function<NavMetrics(const Reference&, int series_points)> nav;
   /// The same over several references, one per lane of the batch engine (nav_lanes.hpp); empty for a

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "strapbench/run/mechanize.hpp"
@@ -31,6 +32,9 @@ struct NavMetrics {
   long updates = 0;
   bool finite = true;      ///< every epoch's errors finite; if not, every statistic above is +inf
   double nonfinite_t = 0;  ///< the first epoch whose errors are not finite [s] (when !finite)
+  /// Why a run of an external kernel failed (it exited non-zero, timed out, wrote no or unreadable
+  /// output, skipped an epoch): then !finite and nonfinite_t is where it went wrong. Empty otherwise.
+  std::string problem;
   std::vector<SeriesPoint> series;
 };
 

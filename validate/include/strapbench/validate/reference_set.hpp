@@ -9,6 +9,7 @@
 #include <tuple>
 #include <vector>
 
+#include "strapbench/io/nav_file.hpp"
 #include "strapbench/nav/increment.hpp"
 #include "strapbench/nav/state.hpp"
 #include "strapbench/reference/params.hpp"
@@ -32,6 +33,7 @@ struct Reference {
   std::vector<double> t;          ///< epochs: t[0] the initial one, t[k] after sample k − 1 [s]
   std::vector<TruthEpoch> truth;  ///< at the same epochs
   NavState<double> initial;       ///< the kernels' initial state (the truth at t[0], at rest in its history)
+  io::NavRecord initial_record;   ///< the truth's record at t[0], which `initial` is made from (io::to_state)
   /// Per N (samples per update), filled by ReferenceSet::body.
   std::map<int, BodyTruth> body;
 };

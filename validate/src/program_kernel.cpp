@@ -1,0 +1,405 @@
+// External programs as kernels (program_kernel.hpp): the command checked at load, one run per reference in
+// a private temporary directory (posix_spawn, no shell, a timeout), its navigation file read back and
+// matched to the reference's epochs by time.
+#include "strapbench/validate/program_kernel.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <thread>
+
+#include "strapbench/io/error.hpp"
+#include "strapbench/io/imu_file.hpp"
+#include "strapbench/io/nav_file.hpp"
+#include "strapbench/io/number_text.hpp"
+#include "strapbench/validate/kernel_table.hpp"
+
+extern char** environ;
+
+namespace strapbench::validate {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> split_words(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string w; in >> w;)
+    out.push_back(w);
+  return out;
+}
+
+bool is_placeholder(const std::string& name) {
+  for (const char* p : {"imu", "init", "out", "rate", "case"})
+    if (name == p)
+      return true;
+  return false;
+}
+
+/// Throws unless every {…} in `word` is a known placeholder.
+void check_placeholders(const std::string& word, const std::string& what) {
+  for (std::size_t at = word.find('{'); at != std::string::npos; at = word.find('{', at + 1)) {
+    const std::size_t end = word.find('}', at);
+    if (end == std::string::npos)
+      throw io::InputError(what + ": '{' without '}' in \"" + word +
+                           "\" (placeholders: " + kProgramPlaceholders + ")");
+    const std::string name = word.substr(at + 1, end - at - 1);
+    if (!is_placeholder(name))
+      throw io::InputError(what + ": unknown placeholder {" + name +
+                           "} (placeholders: " + kProgramPlaceholders + ")");
+  }
+}
+
+bool executable_file(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(path.c_str(), X_OK) == 0;
+}
+
+/// `word` as a path to an executable: as given when it holds a '/', else the first in PATH.
+std::string resolve_command(const std::string& word, const std::string& what) {
+  if (word.find('{') != std::string::npos)
+    throw io::InputError(what + ": the command itself cannot be a placeholder (\"" + word + "\")");
+  if (word.find('/') != std::string::npos) {
+    if (!executable_file(word))
+      throw io::InputError(what + ": " + word + " is not an executable file");
+    return word;
+  }
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + word;
+    if (executable_file(candidate))
+      return candidate;
+  }
+  throw io::InputError(what + ": command not found in PATH: " + word);
+}
+
+std::string shortest(double x) {
+  char buf[io::kMaxDoubleChars];
+  return std::string(buf, io::format_shortest(buf, x));
+}
+
+/// Letters, digits, '-' and '.' kept, every other character '_': safe in a file name and an argument.
+std::string file_safe(const std::string& s) {
+  std::string o = s;
+  for (char& c : o)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.')
+      c = '_';
+  return o;
+}
+
+/// {case}: motion, parameters (if any) and IMU rate, e.g. "coning_400Hz".
+std::string case_name(const Reference& ref) {
+  return file_safe(ref.motion + (ref.params.empty() ? "" : "_" + ref.params)) + "_" + shortest(ref.rate) +
+         "Hz";
+}
+
+std::string substitute(std::string word, const std::vector<std::pair<std::string, std::string>>& values) {
+  for (const auto& [key, value] : values)
+    for (std::size_t at = word.find(key); at != std::string::npos; at = word.find(key, at + value.size()))
+      word.replace(at, key.size(), value);
+  return word;
+}
+
+/// A fresh directory of its own (mkdtemp: unique across threads and processes).
+std::string make_run_dir(const std::string& name) {
+  const char* tmp = std::getenv("TMPDIR");
+  std::string pattern =
+      std::string(tmp && *tmp ? tmp : "/tmp") + "/strapbench-" + file_safe(name) + "-XXXXXX";
+  if (::mkdtemp(pattern.data()) == nullptr)
+    return "";
+  return pattern;
+}
+
+void write_inputs(const Reference& ref, const std::string& imu, const std::string& init) {
+  std::vector<io::ImuRecord> records(ref.samples.size());
+  for (std::size_t k = 0; k < records.size(); ++k)
+    records[k] = {ref.t[k + 1], ref.samples[k].dtheta, ref.samples[k].dvel};
+  io::write_imu_file(imu, records);
+  io::write_nav_file(init, {ref.initial_record});
+}
+
+/// How the child ended.
+struct ChildEnd {
+  std::string problem;  ///< empty: exit status 0 in time
+  double cpu_seconds = 0;
+};
+
+double seconds_of(const timeval& t) {
+  return double(t.tv_sec) + 1e-6 * double(t.tv_usec);
+}
+
+ChildEnd run_child(const std::vector<std::string>& argv, const std::string& dir, double timeout_s) {
+  std::vector<char*> args;
+  for (const std::string& a : argv)
+    args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawnattr_t attr;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
+  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);  // its own group: a timeout kills its children too
+  posix_spawnattr_setpgroup(&attr, 0);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, args[0], &fa, &attr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  posix_spawnattr_destroy(&attr);
+  if (rc != 0)
+    return {"could not be started: " + std::string(std::strerror(rc)), 0};
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+  auto pause = std::chrono::microseconds(200);
+  int status = 0;
+  rusage ru{};
+  bool timed_out = false;
+  while (::wait4(pid, &status, WNOHANG, &ru) == 0) {
+    if (Clock::now() > deadline) {
+      ::kill(-pid, SIGKILL);
+      ::wait4(pid, &status, 0, &ru);
+      timed_out = true;
+      break;
+    }
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::microseconds(20000));
+  }
+  ChildEnd end{"", seconds_of(ru.ru_utime) + seconds_of(ru.ru_stime)};
+  if (timed_out)
+    end.problem = "timed out after " + shortest(timeout_s) + " s (killed)";
+  else if (WIFSIGNALED(status))
+    end.problem =
+        "killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+  else if (WEXITSTATUS(status) == 127)
+    end.problem = "exit status 127 (not started, or a command it ran was not found)";
+  else if (WEXITSTATUS(status) != 0)
+    end.problem = "exit status " + std::to_string(WEXITSTATUS(status));
+  return end;
+}
+
+std::string file_text(const std::string& path, bool& exists) {
+  std::ifstream in(path, std::ios::binary);
+  exists = bool(in);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The last non-empty line of the program's stderr, shortened: the likeliest reason it gives.
+std::string stderr_tail(const std::string& dir) {
+  bool exists = false;
+  std::string text = file_text(dir + "/stderr.txt", exists);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' '))
+    text.pop_back();
+  if (text.empty())
+    return "";
+  std::string line = text.substr(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
+  if (line.size() > 200)
+    line = line.substr(0, 200) + "...";
+  return "; its stderr ends: \"" + line + "\"";
+}
+
+/// The metrics of a failed run: not finite from t on (every statistic +inf, as a diverged run's).
+NavMetrics failed_run(double t, const std::string& problem) {
+  NavAccumulator acc(1, 0);
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  NavErrors e;
+  e.att_rad = e.vel_mps = e.horiz_m = e.vert_m = e.heading_rad = kNaN;
+  acc.add(t, e);
+  NavMetrics m = acc.finish(0);
+  m.updates = 0;
+  m.problem = problem;
+  return m;
+}
+
+/// The records' epochs against the reference's, update by update (N samples each): a first record at the
+/// initial epoch is skipped; a record more than a thousandth of an update away from the epoch it stands
+/// for is a skipped, repeated or out-of-order epoch.
+NavMetrics score(const std::vector<io::NavRecord>& recs, const Reference& ref, std::size_t N,
+                 int series_points) {
+  const std::size_t updates = ref.samples.size() / N;
+  if (updates == 0)
+    return failed_run(ref.t[0], "the reference is shorter than one update");
+  const double tol = 1e-3 * (ref.t[N] - ref.t[0]);
+  auto near = [&](double a, double b) { return std::abs(a - b) <= tol; };
+  std::size_t i = (!recs.empty() && near(recs[0].t, ref.t[0])) ? 1 : 0;
+  const std::size_t first = i;
+  NavAccumulator acc(long(updates), series_points);
+  for (std::size_t k = 1; k <= updates; ++k, ++i) {
+    const double te = ref.t[k * N];
+    if (i >= recs.size())
+      return failed_run(te, "wrote " + std::to_string(i - first) + " of " + std::to_string(updates) +
+                                " epochs: none at t = " + shortest(te) + " s and after");
+    const double tr = recs[i].t;
+    const std::string at = "its record " + std::to_string(i + 1) + " (t = " + shortest(tr) + " s)";
+    if (!near(tr, te)) {
+      if (k > 1 && near(tr, ref.t[(k - 1) * N]))
+        return failed_run(te, at + " repeats the epoch before");
+      if (tr > te)
+        return failed_run(te, "skipped the epoch at t = " + shortest(te) + " s: " + at + " comes next");
+      return failed_run(te, at + " is out of order or between updates (expected t = " + shortest(te) + " s)");
+    }
+    acc.add(te, nav_error(ref.truth[k * N], io::to_state(recs[i])));
+  }
+  if (i < recs.size())
+    return failed_run(ref.t[updates * N], "wrote more epochs than its " + std::to_string(updates) +
+                                              " updates: its record " + std::to_string(i + 1) +
+                                              " (t = " + shortest(recs[i].t) + " s) is past the last");
+  return acc.finish(ref.t[updates * N] - ref.t[0]);
+}
+
+/// The output file read and scored; a failed read is the run's problem.
+NavMetrics read_and_score(const std::string& path, const Reference& ref, std::size_t N, int series_points) {
+  bool exists = false;
+  const std::string text = file_text(path, exists);
+  if (!exists)
+    return failed_run(ref.t[0], "wrote no {out}");
+  std::vector<io::NavRecord> recs;
+  try {
+    recs = io::parse_nav_text(text, "{out}");
+  } catch (const io::InputError& e) {
+    return failed_run(ref.t[0], std::string("unreadable output: ") + e.what());
+  }
+  if (recs.empty())
+    return failed_run(ref.t[0], "wrote no epoch to {out}");
+  return score(recs, ref, N, series_points);
+}
+
+struct Loaded {
+  ProgramSpec spec;
+  std::string description;
+  KernelInfo info;
+};
+
+}  // namespace
+
+ProgramSpec parse_program(const std::string& text, const std::string& option) {
+  const std::size_t eq = text.find('=');
+  const std::string what = option + " " + text;
+  if (eq == std::string::npos)
+    throw io::InputError(what + ": give NAME=COMMAND");
+  ProgramSpec p;
+  p.name = text.substr(0, eq);
+  p.command = text.substr(eq + 1);
+  if (p.name.empty())
+    throw io::InputError(what + ": empty NAME (give NAME=COMMAND)");
+  if (p.name.find_first_of(" \t,") != std::string::npos)
+    throw io::InputError(what + ": NAME holds a space or a comma");
+  p.argv = split_words(p.command);
+  if (p.argv.empty())
+    throw io::InputError(what + ": empty COMMAND (give NAME=COMMAND)");
+  for (const std::string& w : p.argv)
+    check_placeholders(w, what);
+  p.argv[0] = resolve_command(p.argv[0], what);
+  return p;
+}
+
+ProgramRun run_program(const ProgramSpec& p, const Reference& ref, int series_points) {
+  ProgramRun r;
+  const std::string dir = make_run_dir(p.name);
+  if (dir.empty()) {
+    r.nav = failed_run(ref.t[0], std::string("no temporary directory: ") + std::strerror(errno));
+    return r;
+  }
+  const std::string imu = dir + "/imu.txt", init = dir + "/init.txt", out = dir + "/out.txt";
+  try {
+    write_inputs(ref, imu, init);
+  } catch (const std::exception& e) {
+    r.nav = failed_run(ref.t[0], std::string("its inputs could not be written: ") + e.what());
+    return r;
+  }
+  const std::vector<std::pair<std::string, std::string>> values = {{"{imu}", imu},
+                                                                   {"{init}", init},
+                                                                   {"{out}", out},
+                                                                   {"{rate}", shortest(ref.rate)},
+                                                                   {"{case}", case_name(ref)}};
+  std::vector<std::string> argv;
+  for (const std::string& w : p.argv)
+    argv.push_back(substitute(w, values));
+  const ChildEnd end = run_child(argv, dir, p.timeout_s);
+  r.cpu_seconds = end.cpu_seconds;
+  r.completed = end.problem.empty();
+  r.nav = r.completed ? read_and_score(out, ref, std::size_t(p.samples), series_points)
+                      : failed_run(ref.t[0], end.problem + stderr_tail(dir));
+  std::error_code ec;
+  if (r.nav.problem.empty())
+    fs::remove_all(dir, ec);
+  else  // kept for the user: its inputs, output, stdout and stderr
+    r.nav.problem += " (" + case_name(ref) + "; files kept in " + dir + ")";
+  return r;
+}
+
+void load_program(const ProgramSpec& p) {
+  static std::deque<Loaded> loaded;  // the programs' metadata, at stable addresses
+  Loaded& l = loaded.emplace_back(Loaded{p, "external program: " + p.command, {}});
+  l.info = {.name = l.spec.name,
+            .description = l.description,
+            .source = "--program",
+            .coning_order = -1,  // not declared: no order row compares with it
+            .sculling_order = -1,
+            .samples = l.spec.samples,
+            .max_phi = std::numeric_limits<double>::infinity(),
+            .pole_distance_m = KernelInfo::kNedPoleDistance};
+  const ProgramSpec& spec = l.spec;
+  KernelEntry e{.info = &l.info,
+                .kind = KernelKind::program,
+                .origin = spec.command,
+                .rotation_exact = false,
+                .nav = [&spec](const Reference& ref,
+                               int series_points) { return run_program(spec, ref, series_points).nav; },
+                .nav_lanes = {},
+                .algorithm = {},
+                .census = {},
+                .has_census = false,
+                .time_scalar_ns =
+                    [&spec](const Reference& ref, int repeats) {
+                      double best = std::numeric_limits<double>::quiet_NaN();
+                      const double updates = double(ref.samples.size() / std::size_t(spec.samples));
+                      for (int i = 0; i < repeats; ++i) {
+                        const ProgramRun r = run_program(spec, ref, 0);
+                        if (!r.completed)
+                          return std::numeric_limits<double>::quiet_NaN();
+                        const double ns = r.cpu_seconds * 1e9 / std::max(1.0, updates);
+                        best = std::isnan(best) ? ns : std::min(best, ns);
+                      }
+                      return best;
+                    },
+                .time_batch_ns = {}};
+  try {
+    add_kernel(std::move(e));
+  } catch (...) {
+    loaded.pop_back();
+    throw;
+  }
+}
+
+void load_programs(const std::vector<std::string>& texts, double timeout_s) {
+  if (!(timeout_s > 0))
+    throw io::InputError("--program-timeout: must be > 0 s");
+  for (const std::string& t : texts) {
+    ProgramSpec p = parse_program(t);
+    p.timeout_s = timeout_s;
+    load_program(p);
+  }
+}
+
+}  // namespace strapbench::validate
