@@ -78,3 +78,14 @@ if(NOT STRAPBENCH_SANITIZE AND STRAPBENCH_REPORT_PYTHON3)
                    -P ${PROJECT_SOURCE_DIR}/examples/run.cmake)
   set_tests_properties(examples_plugins PROPERTIES LABELS validation TIMEOUT 600)
 endif()
+
+# External programs as kernels: the seed as a standalone program on strapbench's files, and a script that
+# fails in one way per mode.
+add_executable(test_seed_program programs/seed_program.cpp)
+target_link_libraries(test_seed_program PRIVATE strapbench::io strapbench::kernels strapbench_options)
+strapbench_add_test(NAME validate_program_test SOURCES program_test.cpp LIBS strapbench::validate LABELS unit)
+target_compile_definitions(validate_program_test PRIVATE
+                           STRAPBENCH_TEST_SEED_PROGRAM="$<TARGET_FILE:test_seed_program>"
+                           STRAPBENCH_TEST_MISBEHAVE="${CMAKE_CURRENT_SOURCE_DIR}/programs/misbehave.sh"
+                           STRAPBENCH_TEST_MISBEHAVE_NOT_EXECUTABLE="${CMAKE_CURRENT_SOURCE_DIR}/programs/seed_program.cpp")
+add_dependencies(validate_program_test test_seed_program)
