@@ -14,3 +14,10 @@ target_compile_definitions(eigen_seed_no_coning PRIVATE EIGEN_SEED_CONING=0)
 target_link_libraries(eigen_seed_no_coning PRIVATE Eigen3::Eigen)
 # A lane-generic kernel: the source file exporting it is written from KERNELS.
 strapbench_add_kernel_plugin(lane_seed KERNELS LaneSeed HEADERS lane_seed/lane_seed.hpp)
+# The same step as a standalone program on strapbench's text files (`report --program`): nothing of
+# strapbench but the formats. -ffp-contract=off as strapbench's own kernels (the floating-point rule,
+# kernels/README.md): a fused multiply-add would round differently from the seed it is compared with.
+add_executable(eigen_program eigen_program/main.cpp)
+target_compile_features(eigen_program PRIVATE cxx_std_20)
+target_compile_options(eigen_program PRIVATE -ffp-contract=off)
+target_link_libraries(eigen_program PRIVATE Eigen3::Eigen)

@@ -7,7 +7,9 @@
   - lane-seed (the seed as a lane-generic plugin) scores the seed's numbers bit for bit, with its census;
   - the accuracy gate passes eigen-seed against a baseline of its own and fails the build without its
     coning term (exit 1), naming the rows;
-  - bad plugins and options exit 2 with a one-line error that names them, and write nothing.
+  - eigen-program (the same step as a standalone program on strapbench's text files, `--program`) scores as
+    eigen-seed does, and the accuracy gate passes it against a baseline of its own;
+  - bad plugins, programs and options exit 2 with a one-line error that names them, and write nothing.
 Exit 0 when all hold; the first failure's message otherwise."""
 import argparse
 import json
@@ -82,6 +84,7 @@ def main():
     a = ap.parse_args()
     cli, w = a.cli, a.work
     eigen, no_coning, lane = (os.path.join(a.plugins, f + ".so") for f in ("eigen_seed", "eigen_seed_no_coning", "lane_seed"))
+    program = "eigen-program=" + os.path.join(a.plugins, "eigen_program") + " {imu} {init} {out}"
 
     listing = run([cli, "kernels", "--plugin", eigen, "--plugin", lane], 0, "kernels").stdout
     for want in ("eigen-seed", "plugin-scalar " + eigen, "lane-seed", "plugin " + lane):
@@ -89,13 +92,16 @@ def main():
             sys.exit(f"strapbench kernels --plugin: no '{want}' in\n{listing}")
 
     out = os.path.join(w, "report")
-    run([cli, "report", "--quick", "--no-plots", "--kernels", "eigen-seed,lane-seed", "--plugin", eigen,
-         "--plugin", lane, "--out", out], 0, "report")
+    run([cli, "report", "--quick", "--no-plots", "--kernels", "eigen-seed,lane-seed,eigen-program", "--plugin",
+         eigen, "--plugin", lane, "--program", program, "--out", out], 0, "report")
     with open(os.path.join(out, "results.json")) as f:
         results = json.load(f)
     n, worst, floor = compare(results, "eigen-seed", RELATIVE)
     print(f"eigen-seed: {n} runs, every error statistic within {RELATIVE:g} relative of the seed's or its "
           f"rounding floor (largest gap {worst:.3g} relative, {floor:.3g} of the floor)")
+    n, worst, floor = compare(results, "eigen-program", RELATIVE)
+    print(f"eigen-program: {n} runs through its files, every error statistic within {RELATIVE:g} relative of "
+          f"the seed's or its rounding floor (largest gap {worst:.3g} relative, {floor:.3g} of the floor)")
     n, _, _ = compare(results, "lane-seed", 0.0)
     print(f"lane-seed: {n} runs, every number the seed's bit for bit")
     kinds = {k["name"]: k for k in results["kernels"]}
@@ -103,9 +109,15 @@ def main():
         sys.exit(f"lane-seed census {kinds['lane-seed']['flops_per_update']}, seed {kinds['seed']['flops_per_update']}")
     if kinds["eigen-seed"]["flops_per_update"] is not None or kinds["eigen-seed"]["kind"] != "plugin-scalar":
         sys.exit(f"eigen-seed in results.json: {kinds['eigen-seed']}")
+    if kinds["eigen-program"]["kind"] != "program":
+        sys.exit(f"eigen-program in results.json: {kinds['eigen-program']}")
+    with open(os.path.join(out, "cost.json")) as f:
+        cost = {k["name"]: k for k in json.load(f)["kernels"]}
+    if "process CPU time" not in cost["eigen-program"].get("scalar_time", ""):
+        sys.exit(f"cost.json: eigen-program's time not said to be process CPU time: {cost['eigen-program']}")
     with open(os.path.join(out, "report.md")) as f:
         md = f.read()
-    for want in ("eigen-seed (plugin-scalar)", "lane-seed (plugin)"):
+    for want in ("eigen-seed (plugin-scalar)", "lane-seed (plugin)", "eigen-program (program)"):
         if want not in md:
             sys.exit(f"report.md: no '{want}'")
 
@@ -130,6 +142,12 @@ def main():
     print(f"gate: eigen-seed passes its own baseline ({len(rows)} rows); without coning it fails on "
           f"{len(moved)} rows, the coning cases' attitude {min(ratios):.3g} to {max(ratios):.4g} times the baseline")
 
+    program_base = os.path.join(w, "eigen-program-baseline.json")
+    run([cli, "gate", "accuracy", "--program", program, "--baseline", program_base, "--update"], 0,
+        "gate --program --update")
+    run([cli, "gate", "accuracy", "--program", program, "--baseline", program_base], 0, "gate, same program")
+    print("gate: eigen-program passes its own baseline")
+
     bad_dir = os.path.join(w, "bad-report")
     not_a_plugin = os.path.join(w, "not-a-plugin.so")
     with open(not_a_plugin, "w") as f:
@@ -139,6 +157,14 @@ def main():
         ([cli, "report", "--quick", "--plugin", eigen, "--plugin", eigen, "--out", bad_dir], eigen, "taken"),
         ([cli, "gate", "accuracy", "--plugin", eigen], "--plugin", "own baseline"),
         ([cli, "kernels", "--plugin", os.path.join(w, "missing.so")], "missing.so", "not a loadable"),
+        ([cli, "report", "--quick", "--program", "=x", "--out", bad_dir], "--program =x", "empty NAME"),
+        ([cli, "report", "--quick", "--program", "mine=", "--out", bad_dir], "--program mine=", "empty COMMAND"),
+        ([cli, "report", "--quick", "--program", program + " {foo}", "--out", bad_dir], "{foo}", "unknown placeholder"),
+        ([cli, "report", "--quick", "--program", "mine=" + os.path.join(w, "missing-program"), "--out", bad_dir],
+         "missing-program", "not an executable file"),
+        ([cli, "report", "--quick", "--program", "seed=" + program.split("=", 1)[1], "--out", bad_dir], "'seed'",
+         "taken"),
+        ([cli, "gate", "accuracy", "--program", program], "--program", "own baseline"),
     ]
     for cmd, names, says in cases:
         p = run(cmd, 2, "bad input")
@@ -147,7 +173,7 @@ def main():
             sys.exit(f"bad input: expected one line naming {names!r} and saying {says!r}, got\n{p.stderr}")
     if os.path.exists(bad_dir):
         sys.exit(f"bad input: {bad_dir} was written")
-    print(f"bad input: {len(cases)} cases, each one line naming its file or option, exit 2, nothing written")
+    print(f"bad input: {len(cases)} cases, each one line naming its file, program or option, exit 2, nothing written")
 
 
 if __name__ == "__main__":

@@ -90,7 +90,9 @@ io::Json kernel_json(int index) {
   if (!e.has_census) {
     for (const char* key : {"flops_per_update", "transcendentals_per_update"}) {
       j[key] = nullptr;
-      j[std::string(key) + "_null_reason"] = "not counted: a scalar-only kernel has no lane-generic step";
+      j[std::string(key) + "_null_reason"] =
+          e.kind == KernelKind::program ? "not counted: an external program"
+                                        : "not counted: a scalar-only kernel has no lane-generic step";
     }
   }
   return j;
