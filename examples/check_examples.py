@@ -83,6 +83,10 @@ def main():
     ap.add_argument("--work", required=True)
     a = ap.parse_args()
     cli, w = a.cli, a.work
+    # A program's failed runs keep their files in $TMPDIR (its polar runs fail: the navigation file holds no
+    # latitude past 90 deg): here, in the work directory, not in /tmp.
+    os.environ["TMPDIR"] = os.path.join(w, "tmp")
+    os.makedirs(os.environ["TMPDIR"], exist_ok=True)
     eigen, no_coning, lane = (os.path.join(a.plugins, f + ".so") for f in ("eigen_seed", "eigen_seed_no_coning", "lane_seed"))
     program = "eigen-program=" + os.path.join(a.plugins, "eigen_program") + " {imu} {init} {out}"
 

@@ -231,11 +231,23 @@ NavMetrics failed_run(double t, const std::string& problem) {
   return m;
 }
 
+/// Marks `acc`'s run not finite at t (its statistics +inf, its history kept up to there) and says why.
+NavMetrics fail_at(NavAccumulator& acc, double t, double run_seconds, const std::string& problem) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  NavErrors e;
+  e.att_rad = e.vel_mps = e.horiz_m = e.vert_m = e.heading_rad = kNaN;
+  acc.add(t, e);
+  NavMetrics m = acc.finish(run_seconds);
+  m.problem = problem;
+  return m;
+}
+
 /// The records' epochs against the reference's, update by update (N samples each): a first record at the
 /// initial epoch is skipped; a record more than a thousandth of an update away from the epoch it stands
-/// for is a skipped, repeated or out-of-order epoch.
+/// for is a skipped, repeated or out-of-order epoch. `unread`: why the records stop early (the output's
+/// first unreadable line), the run's problem at the first epoch they do not reach.
 NavMetrics score(const std::vector<io::NavRecord>& recs, const Reference& ref, std::size_t N,
-                 int series_points) {
+                 int series_points, const std::string& unread) {
   const std::size_t updates = ref.samples.size() / N;
   if (updates == 0)
     return failed_run(ref.t[0], "the reference is shorter than one update");
@@ -246,42 +258,77 @@ NavMetrics score(const std::vector<io::NavRecord>& recs, const Reference& ref, s
   NavAccumulator acc(long(updates), series_points);
   for (std::size_t k = 1; k <= updates; ++k, ++i) {
     const double te = ref.t[k * N];
+    auto fail = [&](const std::string& why) { return fail_at(acc, te, te - ref.t[0], why); };
     if (i >= recs.size())
-      return failed_run(te, "wrote " + std::to_string(i - first) + " of " + std::to_string(updates) +
-                                " epochs: none at t = " + shortest(te) + " s and after");
+      return fail(!unread.empty() ? unread
+                                  : "wrote " + std::to_string(i - first) + " of " + std::to_string(updates) +
+                                        " epochs: none at t = " + shortest(te) + " s and after");
     const double tr = recs[i].t;
     const std::string at = "its record " + std::to_string(i + 1) + " (t = " + shortest(tr) + " s)";
     if (!near(tr, te)) {
       if (k > 1 && near(tr, ref.t[(k - 1) * N]))
-        return failed_run(te, at + " repeats the epoch before");
+        return fail(at + " repeats the epoch before");
       if (tr > te)
-        return failed_run(te, "skipped the epoch at t = " + shortest(te) + " s: " + at + " comes next");
-      return failed_run(te, at + " is out of order or between updates (expected t = " + shortest(te) + " s)");
+        return fail("skipped the epoch at t = " + shortest(te) + " s: " + at + " comes next");
+      return fail(at + " is out of order or between updates (expected t = " + shortest(te) + " s)");
     }
     acc.add(te, nav_error(ref.truth[k * N], io::to_state(recs[i])));
   }
-  if (i < recs.size())
-    return failed_run(ref.t[updates * N], "wrote more epochs than its " + std::to_string(updates) +
-                                              " updates: its record " + std::to_string(i + 1) +
-                                              " (t = " + shortest(recs[i].t) + " s) is past the last");
-  return acc.finish(ref.t[updates * N] - ref.t[0]);
+  const double end = ref.t[updates * N];
+  if (!unread.empty() || i < recs.size())
+    return fail_at(acc, end, end - ref.t[0],
+                   !unread.empty()
+                       ? unread
+                       : "wrote more epochs than its " + std::to_string(updates) + " updates: its record " +
+                             std::to_string(i + 1) + " (t = " + shortest(recs[i].t) + " s) is past the last");
+  return acc.finish(end - ref.t[0]);
 }
 
-/// The output file read and scored; a failed read is the run's problem.
+/// The line an io reader's message "{out}:LINE: …" names (0 if none).
+std::size_t line_of(const std::string& message) {
+  const std::string key = "{out}:";
+  const std::size_t at = message.find(key);
+  return at == std::string::npos ? 0
+                                 : std::size_t(std::strtoul(message.c_str() + at + key.size(), nullptr, 10));
+}
+
+/// The offset of line n (from 1) of `text`; npos when it has fewer lines.
+std::size_t line_start(const std::string& text, std::size_t n) {
+  std::size_t at = 0;
+  for (std::size_t line = 1; line < n && at != std::string::npos; ++line) {
+    at = text.find('\n', at);
+    if (at != std::string::npos)
+      ++at;
+  }
+  return at;
+}
+
+/// The output file read and scored. An unreadable line (garbage, NaN, a latitude past ±90°) ends the
+/// records: the epochs before it are scored, and the run fails at the first one it stands for, as a
+/// catalogue kernel's run that diverges there.
 NavMetrics read_and_score(const std::string& path, const Reference& ref, std::size_t N, int series_points) {
   bool exists = false;
   const std::string text = file_text(path, exists);
   if (!exists)
     return failed_run(ref.t[0], "wrote no {out}");
   std::vector<io::NavRecord> recs;
+  std::string unread;
   try {
     recs = io::parse_nav_text(text, "{out}");
   } catch (const io::InputError& e) {
-    return failed_run(ref.t[0], std::string("unreadable output: ") + e.what());
+    unread = std::string("unreadable output: ") + e.what();
+    const std::size_t bad = line_of(e.what());
+    const std::size_t cut = bad > 1 ? line_start(text, bad) : std::string::npos;
+    try {
+      if (cut != std::string::npos)
+        recs = io::parse_nav_text(std::string_view(text).substr(0, cut), "{out}");
+    } catch (const io::InputError&) {
+      recs.clear();  // the lines before it do not read on their own either (another column count)
+    }
   }
   if (recs.empty())
-    return failed_run(ref.t[0], "wrote no epoch to {out}");
-  return score(recs, ref, N, series_points);
+    return failed_run(ref.t[0], unread.empty() ? "wrote no epoch to {out}" : unread);
+  return score(recs, ref, N, series_points, unread);
 }
 
 struct Loaded {

@@ -76,6 +76,7 @@ TEST(Program, TheSeedAsAProgramScoresTheBuiltInSeedsNumbers) {
 struct Failure {
   const char* mode;
   const char* says;
+  double at;  ///< the run's first non-finite epoch [s]: the first the output does not stand for
 };
 
 TEST(Program, EveryFailureIsAFindingWithItsReason) {
@@ -86,20 +87,21 @@ TEST(Program, EveryFailureIsAFindingWithItsReason) {
   EXPECT_TRUE(good.nav.finite) << good.nav.problem;
   EXPECT_EQ(good.nav.updates, 100);
   const std::vector<Failure> cases = {
-      {"exit1", "exit status 1; its stderr ends: \"misbehave: giving up\""},
-      {"sleep", "timed out after 0.5 s (killed)"},
-      {"garbage", "unreadable output: {out}:1: "},
-      {"nan", "unreadable output: {out}:3: "},
-      {"skip", "skipped the epoch at t = 0.04 s: its record 4 (t = 0.05 s) comes next"},
-      {"repeat", "its record 5 (t = 0.04 s) repeats the epoch before"},
-      {"short", "wrote 5 of 100 epochs: none at t = 0.06 s and after"},
-      {"silent", "wrote no {out}"},
+      {"exit1", "exit status 1; its stderr ends: \"misbehave: giving up\"", 0.0},
+      {"sleep", "timed out after 0.5 s (killed)", 0.0},
+      {"garbage", "unreadable output: {out}:1: ", 0.0},
+      {"nan", "unreadable output: {out}:3: ", 0.03},  // lines 1 and 2 are scored, as a diverging kernel's
+      {"skip", "skipped the epoch at t = 0.04 s: its record 4 (t = 0.05 s) comes next", 0.04},
+      {"repeat", "its record 5 (t = 0.04 s) repeats the epoch before", 0.05},
+      {"short", "wrote 5 of 100 epochs: none at t = 0.06 s and after", 0.06},
+      {"silent", "wrote no {out}", 0.0},
   };
   for (const Failure& c : cases) {
     ProgramSpec p = misbehaving(c.mode);
     p.timeout_s = 0.5;
     const ProgramRun r = run_program(p, ref, 0);
     EXPECT_FALSE(r.nav.finite) << c.mode;
+    EXPECT_NEAR(r.nav.nonfinite_t, c.at, 1e-12) << c.mode;
     EXPECT_TRUE(std::isinf(r.nav.att_rad.max) && std::isinf(r.nav.horiz_m.final)) << c.mode;
     EXPECT_NE(r.nav.problem.find(c.says), std::string::npos) << c.mode << ": " << r.nav.problem;
     const std::string kept = "coning_alpha_1deg_omega_2Hz_100Hz; files kept in ";
