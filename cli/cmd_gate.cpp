@@ -165,7 +165,7 @@ int gate_accuracy(int argc, char** argv, int first) {
     throw io::InputError(std::string(g.plugins.files.empty() ? "--program" : "--plugin") +
                          ": give your kernels' own baseline (--baseline FILE; --update writes it)");
   validate::load_plugins(g.plugins.files);
-  validate::load_programs(g.plugins.programs, g.plugins.program_timeout);
+  validate::load_programs(g.plugins.programs, g.plugins.program_timeout, g.plugins.program_samples);
   const auto& table = validate::kernel_table();
   std::vector<std::string> catalogue;
   for (const auto& k : table)

@@ -198,7 +198,7 @@ int cmd_report(int argc, char** argv, int first) {
   const std::string& dir = opts.out;
   opts.gravity.apply();
   validate::load_plugins(opts.plugins.files);
-  validate::load_programs(opts.plugins.programs, opts.plugins.program_timeout);
+  validate::load_programs(opts.plugins.programs, opts.plugins.program_timeout, opts.plugins.program_samples);
   if (opts.quick && opts.full)
     throw io::InputError("--quick and --full: give one of them, not both");
   if (dir.empty())

@@ -451,6 +451,13 @@ void PluginOption::add(CLI::App& app) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->group("Your own kernels");
+  app.add_option("--program-samples", program_samples,
+                 "the IMU samples per navigation update of a --program (1 to 1024; 1 when not given): it "
+                 "writes one line per N samples; repeatable")
+      ->type_name("NAME=N")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->group("Your own kernels");
   app.add_option("--program-timeout", program_timeout,
                  "seconds a --program may take per run before it is killed (its run a finding)")
       ->type_name("SECONDS")

@@ -131,6 +131,7 @@ struct GravityOption {
 struct PluginOption {
   std::vector<std::string> files;
   std::vector<std::string> programs;
+  std::vector<std::string> program_samples;  ///< NAME=N, --program-samples
   double program_timeout = 60.0;
 
   bool any() const { return !files.empty() || !programs.empty(); }

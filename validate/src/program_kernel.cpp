@@ -13,6 +13,7 @@
 
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -439,14 +440,44 @@ void load_program(const ProgramSpec& p) {
   }
 }
 
-void load_programs(const std::vector<std::string>& texts, double timeout_s) {
+namespace {
+
+/// "NAME=N" of --program-samples: N in 1..1024 for a NAME among `programs`.
+std::pair<std::string, int> parse_samples(const std::string& text, const std::vector<ProgramSpec>& programs) {
+  const std::string what = "--program-samples " + text;
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos)
+    throw io::InputError(what + ": give NAME=N");
+  const std::string name = text.substr(0, eq), n = text.substr(eq + 1);
+  int v = 0;
+  const auto [end, ec] = std::from_chars(n.data(), n.data() + n.size(), v);
+  if (ec != std::errc() || end != n.data() + n.size() || v < 1 || v > 1024)
+    throw io::InputError(what + ": N must be a whole number from 1 to 1024");
+  for (const ProgramSpec& p : programs)
+    if (p.name == name)
+      return {name, v};
+  throw io::InputError(what + ": no --program named '" + name + "'");
+}
+
+}  // namespace
+
+void load_programs(const std::vector<std::string>& texts, double timeout_s,
+                   const std::vector<std::string>& samples) {
   if (!(timeout_s > 0))
     throw io::InputError("--program-timeout: must be > 0 s");
+  std::vector<ProgramSpec> programs;
   for (const std::string& t : texts) {
-    ProgramSpec p = parse_program(t);
-    p.timeout_s = timeout_s;
-    load_program(p);
+    programs.push_back(parse_program(t));
+    programs.back().timeout_s = timeout_s;
   }
+  for (const std::string& t : samples) {
+    const auto [name, n] = parse_samples(t, programs);
+    for (ProgramSpec& p : programs)
+      if (p.name == name)
+        p.samples = n;
+  }
+  for (const ProgramSpec& p : programs)
+    load_program(p);
 }
 
 }  // namespace strapbench::validate

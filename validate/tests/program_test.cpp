@@ -86,6 +86,12 @@ TEST(Program, EveryFailureIsAFindingWithItsReason) {
   const ProgramRun good = run_program(misbehaving("good"), ref, 0);
   EXPECT_TRUE(good.nav.finite) << good.nav.problem;
   EXPECT_EQ(good.nav.updates, 100);
+  // Every second sample's epoch: a program of 2 samples per update (--program-samples every2=2).
+  ProgramSpec two = misbehaving("every2");
+  two.samples = 2;
+  const ProgramRun every2 = run_program(two, ref, 0);
+  EXPECT_TRUE(every2.nav.finite) << every2.nav.problem;
+  EXPECT_EQ(every2.nav.updates, 50);
   const std::vector<Failure> cases = {
       {"exit1", "exit status 1; its stderr ends: \"misbehave: giving up\"", 0.0},
       {"sleep", "timed out after 0.5 s (killed)", 0.0},
@@ -172,6 +178,22 @@ TEST(Program, ABadProgramIsRefusedBeforeItRuns) {
             std::string::npos);
   EXPECT_NE(refusal("seed=/bin/true").find("the name is taken by 'seed' of the catalogue"),
             std::string::npos);
+  const std::string mine = "mine=/bin/sh " STRAPBENCH_TEST_MISBEHAVE " good {imu} {out}";
+  auto samples_refusal = [&](const std::string& samples) {
+    try {
+      load_programs({mine}, 10.0, {samples});
+    } catch (const io::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::size_t before = kernel_table().size();
+  EXPECT_NE(samples_refusal("other=2").find("--program-samples other=2: no --program named 'other'"),
+            std::string::npos);
+  EXPECT_NE(samples_refusal("mine=0").find("N must be a whole number from 1 to 1024"), std::string::npos);
+  EXPECT_NE(samples_refusal("mine=2x").find("N must be a whole number"), std::string::npos);
+  EXPECT_NE(samples_refusal("mine").find("give NAME=N"), std::string::npos);
+  EXPECT_EQ(kernel_table().size(), before) << "a refused --program-samples loaded a program";
   // A placeholder inside a word is replaced there; a command found in PATH is accepted.
   EXPECT_EQ(parse_program("mine=true --in={imu}").argv.back(), "--in={imu}");
 }

@@ -13,4 +13,5 @@ case $mode in
   short) epochs | head -n 5 > "$out" ;;
   silent) ;;
   good) epochs > "$out" ;;
+  every2) epochs | awk 'NR % 2 == 0' > "$out" ;;
 esac

@@ -48,7 +48,10 @@ ProgramRun run_program(const ProgramSpec& p, const Reference& ref, int series_po
 /// Adds `p` to kernel_table() as a KernelKind::program kernel (io::InputError when its name is taken).
 void load_program(const ProgramSpec& p);
 
-/// parse_program and load_program for each "NAME=COMMAND", in order, every one with `timeout_s`.
-void load_programs(const std::vector<std::string>& texts, double timeout_s);
+/// parse_program and load_program for each "NAME=COMMAND", in order, every one with `timeout_s`, and the
+/// samples per update of those named in `samples` ("NAME=N", --program-samples; 1 for the others). All are
+/// checked before the first is loaded.
+void load_programs(const std::vector<std::string>& texts, double timeout_s,
+                   const std::vector<std::string>& samples = {});
 
 }  // namespace strapbench::validate
