@@ -143,6 +143,12 @@ struct ChildEnd {
   double cpu_seconds = 0;
 };
 
+/// "KILL", "SEGV", …: thread-safe, unlike strsignal.
+std::string sigabbrev_or_number(int sig) {
+  const char* a = sigabbrev_np(sig);
+  return a ? a : std::to_string(sig);
+}
+
 double seconds_of(const timeval& t) {
   return double(t.tv_sec) + 1e-6 * double(t.tv_usec);
 }
@@ -174,10 +180,16 @@ ChildEnd run_child(const std::vector<std::string>& argv, const std::string& dir,
   int status = 0;
   rusage ru{};
   bool timed_out = false;
-  while (::wait4(pid, &status, WNOHANG, &ru) == 0) {
+  for (;;) {
+    const pid_t got = ::wait4(pid, &status, WNOHANG, &ru);
+    if (got == pid)
+      break;
+    if (got < 0 && errno != EINTR)
+      return {"lost: waiting for it failed: " + std::string(std::strerror(errno)), 0};
     if (Clock::now() > deadline) {
       ::kill(-pid, SIGKILL);
-      ::wait4(pid, &status, 0, &ru);
+      while (::wait4(pid, &status, 0, &ru) < 0 && errno == EINTR) {
+      }
       timed_out = true;
       break;
     }
@@ -188,8 +200,8 @@ ChildEnd run_child(const std::vector<std::string>& argv, const std::string& dir,
   if (timed_out)
     end.problem = "timed out after " + shortest(timeout_s) + " s (killed)";
   else if (WIFSIGNALED(status))
-    end.problem =
-        "killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+    end.problem = "killed by signal " + std::to_string(WTERMSIG(status)) + " (SIG" +
+                  sigabbrev_or_number(WTERMSIG(status)) + ")";
   else if (WEXITSTATUS(status) == 127)
     end.problem = "exit status 127 (not started, or a command it ran was not found)";
   else if (WEXITSTATUS(status) != 0)
