@@ -384,6 +384,8 @@ ProgramRun run_program(const ProgramSpec& p, const Reference& ref, int series_po
   try {
     write_inputs(ref, imu, init);
   } catch (const std::exception& e) {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
     r.nav = failed_run(ref.t[0], std::string("its inputs could not be written: ") + e.what());
     return r;
   }

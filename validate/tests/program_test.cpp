@@ -102,6 +102,14 @@ TEST(Program, EveryFailureIsAFindingWithItsReason) {
       {"short", "wrote 5 of 100 epochs: none at t = 0.06 s and after", 0.06},
       {"silent", "wrote no {out}", 0.0},
   };
+  // The placeholders replaced inside their words, told back on stderr.
+  const ProgramRun args = run_program(
+      parse_program("args=/bin/sh " STRAPBENCH_TEST_MISBEHAVE " args {imu} {out} rate={rate} {case}.log"),
+      ref, 0);
+  EXPECT_NE(args.nav.problem.find(
+                "exit status 3; its stderr ends: \"rate=100 coning_alpha_1deg_omega_2Hz_100Hz.log\""),
+            std::string::npos)
+      << args.nav.problem;
   for (const Failure& c : cases) {
     ProgramSpec p = misbehaving(c.mode);
     p.timeout_s = 0.5;
