@@ -73,6 +73,17 @@ TEST(Program, TheSeedAsAProgramScoresTheBuiltInSeedsNumbers) {
   }
 }
 
+/// A failed run's kept directory ("…; files kept in DIR)"): checked to hold the inputs and stderr, removed.
+void remove_kept_files(const std::string& problem) {
+  const std::string kept = "coning_alpha_1deg_omega_2Hz_100Hz; files kept in ";
+  const std::size_t at = problem.find(kept);
+  ASSERT_NE(at, std::string::npos) << problem;
+  const std::string dir = problem.substr(at + kept.size(), problem.size() - at - kept.size() - 1);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/imu.txt") && std::filesystem::exists(dir + "/stderr.txt"))
+      << dir;
+  std::filesystem::remove_all(dir);
+}
+
 struct Failure {
   const char* mode;
   const char* says;
@@ -110,6 +121,7 @@ TEST(Program, EveryFailureIsAFindingWithItsReason) {
                 "exit status 3; its stderr ends: \"rate=100 coning_alpha_1deg_omega_2Hz_100Hz.log\""),
             std::string::npos)
       << args.nav.problem;
+  remove_kept_files(args.nav.problem);
   for (const Failure& c : cases) {
     ProgramSpec p = misbehaving(c.mode);
     p.timeout_s = 0.5;
@@ -118,14 +130,7 @@ TEST(Program, EveryFailureIsAFindingWithItsReason) {
     EXPECT_NEAR(r.nav.nonfinite_t, c.at, 1e-12) << c.mode;
     EXPECT_TRUE(std::isinf(r.nav.att_rad.max) && std::isinf(r.nav.horiz_m.final)) << c.mode;
     EXPECT_NE(r.nav.problem.find(c.says), std::string::npos) << c.mode << ": " << r.nav.problem;
-    const std::string kept = "coning_alpha_1deg_omega_2Hz_100Hz; files kept in ";
-    const std::size_t at = r.nav.problem.find(kept);
-    ASSERT_NE(at, std::string::npos) << r.nav.problem;
-    const std::string dir =
-        r.nav.problem.substr(at + kept.size(), r.nav.problem.size() - at - kept.size() - 1);
-    EXPECT_TRUE(std::filesystem::exists(dir + "/imu.txt") && std::filesystem::exists(dir + "/stderr.txt"))
-        << dir;
-    std::filesystem::remove_all(dir);
+    remove_kept_files(r.nav.problem);
   }
 }
 
