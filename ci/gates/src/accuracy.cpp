@@ -112,11 +112,15 @@ std::vector<Row> measure_accuracy(std::span<const validate::KernelEntry> kernels
     }
     const long runs = long(kernels.size() * rates.size());
     std::vector<std::vector<Row>> slot(static_cast<std::size_t>(runs));
+    std::vector<std::string> problems(static_cast<std::size_t>(runs));  // an external kernel's failed runs
 #pragma omp parallel for schedule(dynamic)
     for (long i = 0; i < runs; ++i) {
       const validate::KernelEntry& k = kernels[std::size_t(i) / rates.size()];
       const std::size_t r = std::size_t(i) % rates.size();
       const validate::NavMetrics m = k.nav(*ref_of[r], 0);
+      if (!m.problem.empty())
+        problems[std::size_t(i)] =
+            std::string(k.info->name) + " " + mc.id + rate_tag(rates[r]) + ": " + m.problem;
       // Loaded kernels have no per-update algorithm errors (kernel_table.hpp): their rows are the
       // end-to-end ones.
       const bool with_algorithm = mc.algorithm && bool(k.algorithm);
@@ -128,6 +132,9 @@ std::vector<Row> measure_accuracy(std::span<const validate::KernelEntry> kernels
     }
     for (auto& s : slot)
       rows.insert(rows.end(), s.begin(), s.end());
+    for (const std::string& p : problems)
+      if (!p.empty() && progress)
+        progress("  failed: " + p);  // its rows are NaN: the reason is said here
     refs.clear();
   }
   return rows;
