@@ -59,7 +59,8 @@ TEST_F(Cli, GravityModelReachesReferenceAndKernelAlike) {
                          " --gravity WGS-84");
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(
-      bad.err.find("--gravity: unknown model 'WGS-84' (known: wgs84, grs80-series, kf-gins, somigliana-free-air)"),
+      bad.err.find(
+          "--gravity: unknown model 'WGS-84' (known: wgs84, grs80-series, kf-gins, somigliana-free-air)"),
       std::string::npos)
       << bad.err;
   EXPECT_EQ(bad.out, "");
