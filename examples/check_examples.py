@@ -119,6 +119,12 @@ def main():
         cost = {k["name"]: k for k in json.load(f)["kernels"]}
     if "process CPU time" not in cost["eigen-program"].get("scalar_time", ""):
         sys.exit(f"cost.json: eigen-program's time not said to be process CPU time: {cost['eigen-program']}")
+    # Without a census a kernel has no cost in flops: it is on no Pareto front and recommended nowhere.
+    uncounted = {k["index"] for k in results["kernels"] if k["flops_per_update"] is None}
+    on_fronts = [r for p in results["pareto"] for r in p["att"] + p["vel"]]
+    chosen = [r["run"] for r in results["recommendations"] if r["run"] >= 0]
+    if any(results["runs"][r]["kernel"] in uncounted for r in on_fronts + chosen):
+        sys.exit("results.json: a kernel without a census is on a Pareto front or recommended")
     with open(os.path.join(out, "report.md")) as f:
         md = f.read()
     for want in ("eigen-seed (plugin-scalar)", "lane-seed (plugin)", "eigen-program (program)"):

@@ -338,11 +338,12 @@ Analysis analyse(const MatrixResults& m) {
     coning_rows(s, a);
     sculling_rows(s, a);
   }
-  // Pareto fronts and recommendations over every run of a case (both views).
+  // Pareto fronts and recommendations over every run of a case (both views) whose kernel has an operation
+  // census: their axis is flops, which a scalar-only plugin or a program does not have (its 0 would win).
   for (std::size_t c = 0; c < n_cases; ++c) {
     std::vector<int> idx;
     for (std::size_t i = 0; i < m.runs.size(); ++i)
-      if (m.runs[i].case_index == int(c))
+      if (m.runs[i].case_index == int(c) && kernel_table()[std::size_t(m.runs[i].kernel)].has_census)
         idx.push_back(int(i));
     a.pareto_att[c] = pareto_front(m, idx, [](const RunResult& r) { return r.nav.att_rad.max; });
     a.pareto_vel[c] = pareto_front(m, idx, [](const RunResult& r) { return r.nav.vel_mps.max; });

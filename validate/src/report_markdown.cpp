@@ -152,7 +152,7 @@ void recommendation_section(std::string& o, const MatrixResults& m, const Analys
       "\n## Recommendation: the cheapest kernel and IMU rate meeting each need\n\n"
       "Cost = census flops per update × update rate (flops per second of navigation, one vehicle); needs are "
       "the largest attitude and velocity error over the case's run; only the rates of the matrix are "
-      "tried.\n\n"
+      "tried; kernels without a census (scalar-only plugins, programs) are not candidates.\n\n"
       "| case | need | kernel | IMU rate [Hz] | update rate [Hz] | Mflop/s | att [rad] | vel [m/s] "
       "|\n|---|---|---|---|---|---|---|---|\n";
   for (const Recommendation& r : a.recommendations) {
@@ -378,7 +378,8 @@ void errors_section(std::string& o, const MatrixResults& m) {
 void pareto_section(std::string& o, const MatrixResults& m, const Analysis& a) {
   o += "\n## Accuracy against cost: Pareto fronts\n\nPer case, the runs (kernel @ IMU rate, both views) that "
        "no "
-       "other run beats in both cost (flops per second) and largest error, cheapest first.\n\n| case | "
+       "other run beats in both cost (flops per second) and largest error, cheapest first; runs of kernels "
+       "without a census (scalar-only plugins, programs) are left out.\n\n| case | "
        "attitude front | velocity front |\n|---|---|---|\n";
   auto line = [&](const std::vector<int>& v) {
     std::string s;
