@@ -152,6 +152,14 @@ def main():
     print(f"gate: eigen-seed passes its own baseline ({len(rows)} rows); without coning it fails on "
           f"{len(moved)} rows, the coning cases' attitude {min(ratios):.3g} to {max(ratios):.4g} times the baseline")
 
+    # The CI example (ci/examples/gate-plugin.sh): the plugin built from its project, gated.
+    here = os.path.dirname(os.path.abspath(__file__))
+    script = os.path.join(here, "..", "ci", "examples", "gate-plugin.sh")
+    prefix = os.path.dirname(os.path.dirname(os.path.abspath(cli)))
+    run([script, prefix, here, "eigen_seed", base], 0, "ci/examples/gate-plugin.sh eigen_seed")
+    run([script, prefix, here, "eigen_seed_no_coning", base], 1, "ci/examples/gate-plugin.sh eigen_seed_no_coning")
+    print("ci/examples/gate-plugin.sh: eigen_seed passes (exit 0), eigen_seed_no_coning fails (exit 1)")
+
     ref = os.path.join(w, "flight")
     run([cli, "reference", "flight", "--rate", "200", "--duration", "5", "--out", ref], 0, "reference")
     tracks = {}
