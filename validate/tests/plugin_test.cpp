@@ -22,12 +22,9 @@ namespace {
 
 using testing::expect_same_metrics;
 
+/// The kernel named `name` (kernel_table.hpp; throws, failing the test, when there is none).
 const KernelEntry& entry(const std::string& name) {
-  for (const KernelEntry& e : kernel_table())
-    if (e.info->name == name)
-      return e;
-  ADD_FAILURE() << "no kernel " << name;
-  return kernel_table().front();
+  return loaded_kernel(name);
 }
 
 /// The good plugin, loaded once per process (the table is the process's: the tests share it when run in one).

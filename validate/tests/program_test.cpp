@@ -18,12 +18,9 @@
 namespace strapbench::validate {
 namespace {
 
+/// The kernel named `name` (kernel_table.hpp; throws, failing the test, when there is none).
 const KernelEntry& entry(const std::string& name) {
-  for (const KernelEntry& e : kernel_table())
-    if (e.info->name == name)
-      return e;
-  ADD_FAILURE() << "no kernel " << name;
-  return kernel_table().front();
+  return loaded_kernel(name);
 }
 
 ProgramSpec seed_program() {
