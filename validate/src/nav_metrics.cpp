@@ -46,6 +46,31 @@ void NavAccumulator::add(double t, const NavErrors& e) {
   last_ = e;
 }
 
+LanesScore::LanesScore(std::span<const Reference* const> refs, std::size_t samples_per_update,
+                       int series_points)
+    : refs_(refs), n_(samples_per_update), updates_(refs.size()) {
+  acc_.reserve(refs.size());
+  for (std::size_t i = 0; i < refs.size(); ++i) {
+    updates_[i] = refs[i]->samples.size() / n_;
+    epochs_ = std::max(epochs_, updates_[i]);
+    acc_.emplace_back(long(updates_[i]), series_points);
+  }
+}
+
+void LanesScore::add(std::size_t epoch, std::size_t lane, const NavState<double>& s) {
+  const std::size_t at = (epoch + 1) * n_;  // the epoch after the update's last sample
+  if (epoch < updates_[lane])
+    acc_[lane].add(refs_[lane]->t[at], nav_error(refs_[lane]->truth[at], s));
+}
+
+std::vector<NavMetrics> LanesScore::finish() {
+  std::vector<NavMetrics> out;
+  out.reserve(refs_.size());
+  for (std::size_t i = 0; i < refs_.size(); ++i)
+    out.push_back(acc_[i].finish(refs_[i]->t[updates_[i] * n_] - refs_[i]->t[0]));
+  return out;
+}
+
 NavMetrics NavAccumulator::finish(double run_seconds) {
   const double n = double(std::max(1L, count_));
   m_.att_rad.rms = std::sqrt(sum2_.att_rad / n);

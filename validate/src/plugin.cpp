@@ -127,46 +127,29 @@ std::size_t run_through(const Entry& e, const std::string& path, std::span<const
   return used;
 }
 
-struct LanesRun {
-  std::vector<NavAccumulator>* acc;
-  std::span<const Reference* const> refs;
-  const std::vector<std::size_t>* updates;
-  std::size_t N;
-};
-
 void lanes_epoch(void* ctx, std::size_t epoch, const void* states) {
-  auto& r = *static_cast<LanesRun*>(ctx);
+  auto& score = *static_cast<LanesScore*>(ctx);
   const auto* st = static_cast<const NavState<double>*>(states);
-  const std::size_t at = (epoch + 1) * r.N;
-  for (std::size_t i = 0; i < r.refs.size(); ++i)
-    if (epoch < (*r.updates)[i])
-      (*r.acc)[i].add(r.refs[i]->t[at], nav_error(r.refs[i]->truth[at], st[i]));
+  for (std::size_t i = 0; i < score.lanes(); ++i)
+    score.add(epoch, i, st[i]);
 }
 
-/// nav_metrics_lanes (nav_lanes.hpp) through the plugin's own batch engine.
+/// nav_metrics_lanes (nav_lanes.hpp) through the plugin's own batch engine: lane i's samples at
+/// i × epochs × N, resting increments past its reference's end, as an IncrementBlock starts.
 std::vector<NavMetrics> lanes_through(const Entry& e, std::span<const Reference* const> refs,
                                       int series_points) {
-  const std::size_t N = std::size_t(e.samples), n = refs.size();
-  std::vector<std::size_t> updates(n);
-  std::size_t epochs = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    epochs = std::max(epochs, updates[i] = refs[i]->samples.size() / N);
+  const std::size_t N = std::size_t(e.samples);
+  LanesScore score(refs, N, series_points);
+  const std::size_t n = score.lanes(), epochs = score.epochs();
   std::vector<NavState<double>> states(n);
   std::vector<Increment<double>> samples(n * epochs * N, batch::resting_increment());
   for (std::size_t i = 0; i < n; ++i) {
     states[i] = refs[i]->initial;
-    std::copy_n(refs[i]->samples.begin(), updates[i] * N, samples.begin() + std::ptrdiff_t(i * epochs * N));
+    std::copy_n(refs[i]->samples.begin(), score.updates(i) * N,
+                samples.begin() + std::ptrdiff_t(i * epochs * N));
   }
-  std::vector<NavAccumulator> acc;
-  acc.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    acc.emplace_back(long(updates[i]), series_points);
-  LanesRun r{&acc, refs, &updates, N};
-  e.run_lanes(states.data(), n, samples.data(), epochs, &lanes_epoch, &r);
-  std::vector<NavMetrics> out;
-  for (std::size_t i = 0; i < n; ++i)
-    out.push_back(acc[i].finish(refs[i]->t[updates[i] * N] - refs[i]->t[0]));
-  return out;
+  e.run_lanes(states.data(), n, samples.data(), epochs, &lanes_epoch, &score);
+  return score.finish();
 }
 
 KernelEntry entry_of(const Entry& e, const std::string& path, std::deque<KernelInfo>& infos) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,25 @@ class NavAccumulator {
   NavMetrics m_;
   NavErrors sum2_, last_;
   long stride_, count_ = 0;
+};
+
+/// The metrics of several references run at once, one per lane (the batch engine's, or a plugin's): each
+/// lane's updates are its reference's whole updates of `samples_per_update`; the longest sets the epochs.
+class LanesScore {
+ public:
+  LanesScore(std::span<const Reference* const> refs, std::size_t samples_per_update, int series_points);
+  std::size_t lanes() const { return refs_.size(); }
+  std::size_t epochs() const { return epochs_; }
+  std::size_t updates(std::size_t lane) const { return updates_[lane]; }
+  /// Lane `lane`'s state after update `epoch` (ignored past its reference's end).
+  void add(std::size_t epoch, std::size_t lane, const NavState<double>& s);
+  std::vector<NavMetrics> finish();
+
+ private:
+  std::span<const Reference* const> refs_;
+  std::size_t n_, epochs_ = 0;
+  std::vector<std::size_t> updates_;
+  std::vector<NavAccumulator> acc_;
 };
 
 /// A run over the whole reference: `run(s, on_epoch)` steps s from the truth's first epoch through the
