@@ -80,7 +80,7 @@ struct GateOptions {
     app.add_option("--kernels", kernels, "only these kernels")->type_name("A,B");
   }
   /// Accuracy only: --plugin, whose kernels are judged against a baseline of their own.
-  void add_plugins(CLI::App& app) { plugins.add(app); }
+  void add_plugins(CLI::App& app) { plugins.add(app, true); }
 };
 
 void progress(const std::string& line) {

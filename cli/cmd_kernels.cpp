@@ -20,7 +20,7 @@ int cmd_kernels(int argc, char** argv, int first) {
       "--names", names_only,
       "the kernel names only, one per line (for scripts: `for k in $(strapbench kernels --names)`)");
   PluginOption plugins;
-  plugins.add(*app);
+  plugins.add(*app, false);
   if (!parse(*app, argc, argv, first))
     return print_help(*app);
   validate::load_plugins(plugins.files);

@@ -75,7 +75,7 @@ struct MechanizeOptions {
     add_max_memory(app, max_memory, "an input");
     gps_start.add(app);
     gravity.add(app);
-    plugins.add(app);
+    plugins.add(app, false);
   }
 };
 

@@ -68,7 +68,7 @@ struct ReportOptions {
            "--benchmark_format=json (or --benchmark_out=FILE), beside the in-process ones")
         ->type_name("FILE");
     gravity.add(app);
-    plugins.add(app);
+    plugins.add(app, true);
   }
 };
 
@@ -89,8 +89,7 @@ void progress(const std::string& line) {
 validate::MatrixSpec report_spec(const ReportOptions& opts) {
   validate::MatrixSpec spec = validate::matrix_spec(opts.quick ? "quick" : opts.full ? "full" : "default");
   for (const std::string& k : split_list(opts.kernels)) {
-    const auto& table = validate::kernel_table();
-    if (std::none_of(table.begin(), table.end(), [&](const auto& e) { return e.info->name == k; }))
+    if (!validate::find_kernel(k))
       throw io::InputError("--kernels: unknown kernel '" + k + "' (see strapbench kernels)");
     spec.kernels.push_back(k);
   }

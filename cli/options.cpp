@@ -441,32 +441,35 @@ void GravityOption::apply() const {
   wgs84::set_gravity_model(*wgs84::find_gravity_model(name));
 }
 
-void PluginOption::add(CLI::App& app) {
-  app.add_option("--plugin", files,
+namespace {
+/// A repeatable option: one value per occurrence, every occurrence kept.
+CLI::Option* add_repeatable(CLI::App& app, const std::string& name, std::vector<std::string>& values,
+                            const std::string& help, const std::string& type) {
+  return app.add_option(name, values, help)
+      ->type_name(type)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->group("Your own kernels");
+}
+}  // namespace
+
+void PluginOption::add(CLI::App& app, bool with_programs) {
+  add_repeatable(app, "--plugin", files,
                  "a kernel plugin (a shared library built with strapbench_add_kernel_plugin): its kernels "
-                 "run beside the catalogue's; repeatable. It runs inside this process and can crash it")
-      ->type_name("FILE.so")
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->group("Your own kernels");
-  app.add_option(
-         "--program", programs,
-         "an external program as a kernel, NAME=COMMAND (one argument: quote it), run once per reference "
-         "without a shell; COMMAND's placeholders {imu} {init} {out} {rate} {case} are replaced by the IMU "
-         "file it reads, the initial state, the navigation file it writes (one line per update), the IMU "
-         "rate "
-         "and the case's name; repeatable")
-      ->type_name("NAME=COMMAND")
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->group("Your own kernels");
-  app.add_option("--program-samples", program_samples,
+                 "run beside the catalogue's; repeatable. It runs inside this process and can crash it",
+                 "FILE.so");
+  if (!with_programs)
+    return;
+  add_repeatable(app, "--program", programs,
+                 "an external program as a kernel, NAME=COMMAND (one argument: quote it), run once per "
+                 "reference without a shell; COMMAND's placeholders {imu} {init} {out} {rate} {case} are "
+                 "replaced by the IMU file it reads, the initial state, the navigation file it writes (one "
+                 "line per update), the IMU rate and the case's name; repeatable",
+                 "NAME=COMMAND");
+  add_repeatable(app, "--program-samples", program_samples,
                  "the IMU samples per navigation update of a --program (1 to 1024; 1 when not given): it "
-                 "writes one line per N samples; repeatable")
-      ->type_name("NAME=N")
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->group("Your own kernels");
+                 "writes one line per N samples; repeatable",
+                 "NAME=N");
   app.add_option("--program-timeout", program_timeout,
                  "seconds a --program may take per run before it is killed (its run a finding)")
       ->type_name("SECONDS")

@@ -138,7 +138,9 @@ struct PluginOption {
 
   bool any() const { return !files.empty() || !programs.empty(); }
 
-  void add(CLI::App& app);
+  /// --plugin, and with `programs` also --program, --program-samples, --program-timeout (the commands
+  /// that score whole references: report, gate accuracy).
+  void add(CLI::App& app, bool programs);
 };
 
 /// --gps-start W,S: the GPS week and seconds of week of t = 0, for kf-gins navigation files.

@@ -66,19 +66,24 @@ const std::vector<KernelEntry>& kernel_table() {
   return table();
 }
 
-const KernelEntry& loaded_kernel(std::string_view name) {
+const KernelEntry* find_kernel(std::string_view name) {
   for (const KernelEntry& k : table())
     if (k.info->name == name)
-      return k;
+      return &k;
+  return nullptr;
+}
+
+const KernelEntry& loaded_kernel(std::string_view name) {
+  if (const KernelEntry* k = find_kernel(name))
+    return *k;
   // The words of io::require_kernel, which the Python module's routes give too.
   throw io::InputError("--kernel: unknown kernel '" + std::string(name) + "' (see `strapbench kernels`)");
 }
 
 void add_kernel(KernelEntry e) {
-  for (const KernelEntry& k : table())
-    if (k.info->name == e.info->name)
-      throw io::InputError("kernel '" + std::string(e.info->name) + "' of " + source_of(e) +
-                           ": the name is taken by '" + std::string(k.info->name) + "' of " + source_of(k));
+  if (const KernelEntry* k = find_kernel(e.info->name))
+    throw io::InputError("kernel '" + std::string(e.info->name) + "' of " + source_of(e) +
+                         ": the name is taken by '" + std::string(k->info->name) + "' of " + source_of(*k));
   table().push_back(std::move(e));
 }
 

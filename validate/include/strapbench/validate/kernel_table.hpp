@@ -69,6 +69,9 @@ inline constexpr std::size_t kBatchTimingPacks = 4;
 /// The catalogue in its order, then the loaded kernels in the order they were added.
 const std::vector<KernelEntry>& kernel_table();
 
+/// The kernel named `name` (catalogue or loaded), or nullptr.
+const KernelEntry* find_kernel(std::string_view name);
+
 /// The kernel named `name` (catalogue or loaded); io::InputError naming --kernel otherwise.
 const KernelEntry& loaded_kernel(std::string_view name);
 
