@@ -44,6 +44,7 @@
 #include "strapbench/montecarlo/driver.hpp"
 #include "strapbench/sensors/grades.hpp"
 #include "strapbench/validate/bench_json.hpp"
+#include "strapbench/validate/catalogue_census.hpp"
 #include "strapbench/validate/plugin.hpp"
 #include "targets.hpp"
 #include "workload.hpp"
@@ -134,14 +135,6 @@ std::vector<NavState<double>> initial_states(std::size_t n) {
 }
 
 // --- Costs per vehicle-step ---
-template <class K>
-OpCounts count_ops() {
-  std::array<Increment<double>, K::kSamples> in;
-  for (int k = 0; k < K::kSamples; ++k)
-    in[k] = vehicle_increment(0, std::size_t(k));
-  return count_step<K>(vehicle_initial(5), in).ops;
-}
-
 Limits g_limits;
 
 /// Modelled DRAM/cache traffic per vehicle-step [bytes]: what the engine must move, with no reuse.
@@ -522,9 +515,12 @@ void register_all(std::map<std::string, std::string>& context) {
     add("omp/fork_join" + ts, true, [t](benchmark::State& st) { bm_fork_join(st, t); });
   }
   const std::vector<std::size_t> sizes = {1, 7, 64, 512, 4096, 32768, 262144, 1000000};
+  // The census as validate counted it (any moving state gives the same counts: census/counting.hpp).
+  const std::vector<OpCounts> census = validate::catalogue_op_counts();
+  std::size_t kernel_index = 0;
   for_each_kernel([&]<class K>() {
     const std::string kn(K::kInfo.name);
-    const OpCounts ops = count_ops<K>();
+    const OpCounts ops = census[kernel_index++];
     context["ops/" + kn] = ops.summary();
     const bool seed = kn == "seed";
     for (std::size_t n :
@@ -552,7 +548,8 @@ void register_all(std::map<std::string, std::string>& context) {
       add(base + "both_as_mul/N:4096", false,
           [ops](benchmark::State& st) { bm_divider_probe<K, true, true>(st, 4096, ops); });
     }
-    if (seed) {
+    // At compile time: these instantiate the Monte Carlo driver and the engine's variants for the seed alone.
+    if constexpr (std::is_same_v<K, SeedKernel>) {
       // The Monte Carlo (issue 15) against the engine alone: N = 10^4, one thread.
       for (const char* grade : {"", "tactical"})
         add(std::string("montecarlo/seed/") + (*grade ? grade : "engine") + "/N:10000/threads:1", true,

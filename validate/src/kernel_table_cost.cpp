@@ -5,6 +5,7 @@
 #include "strapbench/census/counting.hpp"
 #include "strapbench/engine/catalogue_batches.hpp"
 #include "strapbench/kernels/catalogue.hpp"
+#include "strapbench/validate/catalogue_census.hpp"
 #include "strapbench/validate/kernel_table.hpp"
 #include "strapbench/validate/scalar_timing.hpp"
 
@@ -30,10 +31,8 @@ double time_batch_ns(const Reference& ref, int repeats) {
 
 std::vector<KernelCensus> censuses() {
   std::vector<KernelCensus> c;
-  for_each_kernel([&]<class K>() {
-    const bench::OpCounts ops = bench::census_of<K>();
+  for (const bench::OpCounts& ops : catalogue_op_counts())
     c.push_back({ops.flops(), ops.transcendentals()});
-  });
   return c;
 }
 
@@ -50,3 +49,13 @@ std::vector<TimeFn> batch_timing_functions() {
 }
 
 }  // namespace strapbench::validate::detail
+
+namespace strapbench::validate {
+
+std::vector<bench::OpCounts> catalogue_op_counts() {
+  std::vector<bench::OpCounts> c;
+  for_each_kernel([&]<class K>() { c.push_back(bench::census_of<K>()); });
+  return c;
+}
+
+}  // namespace strapbench::validate
