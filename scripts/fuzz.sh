@@ -33,30 +33,44 @@ runs=build/fuzz/runs
 failed=()
 printf '%-9s %8s %9s %6s %6s %7s %s  %s\n' target seconds execs exec/s cov ft corpus \
   "reader edges covered (io/src, reference/src/params.cpp: functions reached)"
-# One target's run: its log in $runs/T/log, and one line in $runs/T/result, the summary row or "FINDING".
-fuzz_one() {
-  local t=$1 dict
+# One libFuzzer process on target $1 for $2 seconds, its log in $runs/T/log$3 and its exit status in
+# $runs/T/status$3 (the suffix $3: "" for a whole run, .1 and .2 for the halves of a split one). The halves of
+# a split run share the working corpus; the checked-in seeds are only read.
+fuzz_run() {
+  local t=$1 secs=$2 part=$3 dict
   case $t in
     *npy) dict=fuzz/dict/npy.dict ;;
     param) dict=fuzz/dict/param.dict ;;
     *) dict=fuzz/dict/text.dict ;;
   esac
-  local bin=build/fuzz/fuzz/fuzz_$t dir=$runs/$t
-  # The working corpus (what the run adds) is kept between runs; the checked-in seeds are only read.
-  mkdir -p "$dir/corpus" "$dir/artifacts"
-  rm -f "$dir"/artifacts/* "$dir/result"
-  local status=0
-  "$bin" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -detect_leaks=1 -print_final_stats=1 \
-    -dict="$dict" -artifact_prefix="$dir/artifacts/" "$dir/corpus" "fuzz/corpus/$t" >"$dir/log" 2>&1 ||
-    status=$?
-  if [ "$status" -ne 0 ] || [ -n "$(ls -A "$dir/artifacts")" ]; then
-    echo "FINDING $status" >"$dir/result"
-    return
-  fi
-  local done_line execs rate cov ft corp edges
-  done_line=$(grep -E '^#[0-9]+.*DONE' "$dir/log" | tail -1)
-  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/log")
-  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$dir/log")
+  local dir=$runs/$t status=0
+  mkdir -p "$dir/corpus" "$dir/artifacts$part"
+  "build/fuzz/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=5 -rss_limit_mb=2048 -detect_leaks=1 \
+    -print_final_stats=1 -dict="$dict" -artifact_prefix="$dir/artifacts$part/" "$dir/corpus" "fuzz/corpus/$t" \
+    >"$dir/log$part" 2>&1 || status=$?
+  echo "$status" >"$dir/status$part"
+}
+
+# The summary row of target $1 from its runs (suffixes $2...) in $runs/T/result, or "FINDING ...": executions
+# summed, executions per second per process, coverage and corpus of the last run, and the reader's edges its corpus reaches.
+fuzz_summarize() {
+  local t=$1 part
+  shift
+  local dir=$runs/$t bin=build/fuzz/fuzz/fuzz_$t execs=0 rate=0 done_line="" x
+  for part in "$@"; do
+    x=$(cat "$dir/status$part" 2>/dev/null || echo "no status")
+    if [ "$x" != 0 ] || [ -n "$(ls -A "$dir/artifacts$part")" ]; then
+      echo "FINDING $x (log$part, artifacts$part)" >"$dir/result"
+      return
+    fi
+    x=$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/log$part")
+    execs=$((execs + x))
+    x=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$dir/log$part")
+    rate=$((rate + x))
+    done_line=$(grep -E '^#[0-9]+.*DONE' "$dir/log$part" | tail -1)
+  done
+  rate=$((rate / $#))  # per process, as libFuzzer's own figure
+  local cov ft corp edges
   cov=$(sed -E 's/.* cov: ([0-9]+).*/\1/' <<<"$done_line")
   ft=$(sed -E 's/.* ft: ([0-9]+).*/\1/' <<<"$done_line")
   corp=$(sed -E 's/.* corp: ([^ ]+).*/\1/' <<<"$done_line")
@@ -69,24 +83,44 @@ fuzz_one() {
     >"$dir/result"
 }
 
-# FUZZ_JOBS targets at a time, each in the background; the rows are printed in the targets' order.
+# FUZZ_JOBS targets at a time, each in the background. With two jobs and an odd number of targets the last
+# runs as two processes of half the time each on one corpus, so that both cores fuzz to the end: every
+# target still gets its SECONDS of fuzzing. The rows are printed in the targets' order.
+for t in "${targets[@]}"; do
+  rm -rf "$runs/$t"/artifacts* "$runs/$t"/status* "$runs/$t"/log* "$runs/$t/result"
+done
+split=""
+if [ "$fuzz_jobs" -eq 2 ] && [ $((${#targets[@]} % 2)) -eq 1 ] && [ "$seconds" -ge 2 ]; then
+  split=${targets[${#targets[@]} - 1]}
+fi
 running=0
 for t in "${targets[@]}"; do
+  if [ "$t" = "$split" ]; then
+    wait
+    fuzz_run "$t" $((seconds / 2)) .1 &
+    fuzz_run "$t" $((seconds - seconds / 2)) .2 &
+    continue
+  fi
   if [ $running -ge "$fuzz_jobs" ]; then
     wait -n
     running=$((running - 1))
   fi
-  fuzz_one "$t" &
+  fuzz_run "$t" "$seconds" "" &
   running=$((running + 1))
 done
 wait
 for t in "${targets[@]}"; do
+  if [ "$t" = "$split" ]; then
+    fuzz_summarize "$t" .1 .2
+  else
+    fuzz_summarize "$t" ""
+  fi
   dir=$runs/$t
   result=$(cat "$dir/result" 2>/dev/null || echo "FINDING (no result)")
   if [[ $result == FINDING* ]]; then
     failed+=("$t")
-    echo "== $t: $result: $dir/log, input in $dir/artifacts/"
-    grep -E "ERROR|SUMMARY|fuzz finding|runtime error" "$dir/log" | head -5 || true
+    echo "== $t: $result: $dir/log*, input in $dir/artifacts*/"
+    grep -hE "ERROR|SUMMARY|fuzz finding|runtime error" "$dir"/log* | head -5 || true
   else
     echo "$result"
   fi
