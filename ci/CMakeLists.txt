@@ -52,7 +52,7 @@ endif()
 # demand.
 if(STRAPBENCH_BUILD_TESTS AND NOT STRAPBENCH_SANITIZE)
   add_test(NAME ci_mutation_harness_self_test COMMAND ${PROJECT_SOURCE_DIR}/scripts/mutants.sh --self-test)
-  set_tests_properties(ci_mutation_harness_self_test PROPERTIES LABELS validation TIMEOUT 900)
+  set_tests_properties(ci_mutation_harness_self_test PROPERTIES LABELS validation TIMEOUT 900 COST 60)
 endif()
 
 # Driver functions a screen long: no function body outside the tests is longer than 100 lines

@@ -34,7 +34,7 @@ if(STRAPBENCH_SANITIZE)
   target_link_options(strapbench_options INTERFACE -fsanitize=${STRAPBENCH_SANITIZE})
 endif()
 
-# strapbench_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit|validation [lanes] [SLOW])
+# strapbench_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit|validation [lanes] [SLOW] [COST c])
 # Labels (ctest -L, ci/README.md "The test suite"): unit or validation; `lanes` where the outcome depends on
 # the lane width or instruction set (the x86-64-v3 stage runs these); `fast` on every executable not marked
 # SLOW (a test of its takes more than a few seconds in Release), which `scripts/test.sh --quick` runs.
@@ -42,7 +42,16 @@ endif()
 # golden hashes and the work gate's probes.
 add_custom_target(strapbench_lanes_checks)
 function(strapbench_add_test)
-  cmake_parse_arguments(T "SLOW" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "SLOW" "NAME;COST" "SOURCES;LIBS;LABELS" ${ARGN})
+  # COST orders ctest -j: the costliest start first, so that no long test is left alone at the end of a run
+  # (ctest has no timings of its own on a fresh build).
+  if(T_SLOW AND NOT T_COST)
+    set(T_COST 60)
+  endif()
+  set(cost_property "")
+  if(T_COST)
+    set(cost_property " COST ${T_COST}")
+  endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} strapbench_options GTest::gtest_main)
   if(NOT T_SLOW)
@@ -57,7 +66,7 @@ function(strapbench_add_test)
   # would split a list of labels into properties of their own); nothing when the executable is not built.
   set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${T_NAME}_labels.cmake)
   file(WRITE ${labels_file} "if(DEFINED ${T_NAME}_TESTS)\n"
-                            "  set_tests_properties(\${${T_NAME}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\n"
+                            "  set_tests_properties(\${${T_NAME}_TESTS} PROPERTIES LABELS \"${T_LABELS}\"${cost_property})\n"
                             "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
 endfunction()

@@ -6,7 +6,8 @@ strapbench_add_test(NAME kernels_earth_test SOURCES earth_test.cpp LIBS ${_libs}
 strapbench_add_test(NAME kernels_convert_test SOURCES convert_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_seed_test SOURCES seed_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_seed_lanes_test SOURCES seed_lanes_test.cpp LIBS ${_libs} LABELS unit lanes)
-strapbench_add_test(NAME kernels_batch_test SOURCES batch_test.cpp LIBS ${_libs} strapbench::engine LABELS unit lanes)
+strapbench_add_test(NAME kernels_batch_test SOURCES batch_test.cpp LIBS ${_libs} strapbench::engine LABELS unit lanes
+                    COST 60)
 # The engine's scheduling flags (cmake/strapbenchOptions.cmake): scalar = batch bit for bit in that code too.
 set_source_files_properties(batch_test.cpp PROPERTIES COMPILE_OPTIONS "${STRAPBENCH_ENGINE_SCHED_FLAGS}")
 
@@ -17,7 +18,7 @@ if(NOT STRAPBENCH_SANITIZE)
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DREADME=${PROJECT_SOURCE_DIR}/README.md
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-  set_tests_properties(kernels_package_consumer PROPERTIES LABELS unit)
+  set_tests_properties(kernels_package_consumer PROPERTIES LABELS unit COST 80)
 endif()
 strapbench_add_test(NAME kernels_coning_test SOURCES coning_test.cpp LIBS ${_libs} LABELS unit)
 strapbench_add_test(NAME kernels_sculling_test SOURCES sculling_test.cpp LIBS ${_libs} LABELS unit)

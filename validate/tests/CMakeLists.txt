@@ -25,7 +25,7 @@ if(STRAPBENCH_REPORT_PYTHON3)
     add_test(NAME validate_${mode}_py
              COMMAND ${STRAPBENCH_REPORT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py
                      $<TARGET_FILE:strapbench> ${PROJECT_SOURCE_DIR}/validate/plot_report.py ${mode})
-    set_tests_properties(validate_${mode}_py PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 300)
+    set_tests_properties(validate_${mode}_py PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 300 COST 60)
   endforeach()
 else()
   message(WARNING "/usr/bin/python3 not found: validate_report_py, validate_plot_py not defined (scripts/setup.sh)")
@@ -76,7 +76,7 @@ if(NOT STRAPBENCH_SANITIZE AND STRAPBENCH_REPORT_PYTHON3)
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/examples
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/examples -DPYTHON=${STRAPBENCH_REPORT_PYTHON3}
                    -P ${PROJECT_SOURCE_DIR}/examples/run.cmake)
-  set_tests_properties(examples_plugins PROPERTIES LABELS validation TIMEOUT 600)
+  set_tests_properties(examples_plugins PROPERTIES LABELS validation TIMEOUT 600 COST 80)
 endif()
 
 # External programs as kernels: the seed as a standalone program on strapbench's files, and a script that

@@ -24,9 +24,16 @@ if(STRAPBENCH_TEST_PYTHON3)
                      $<TARGET_FILE:gates_probe_plain> $<TARGET_FILE:gates_probe_heavy> ${mode})
     set_tests_properties(gates_work_selftest_${mode} PROPERTIES LABELS "validation;fast" SKIP_RETURN_CODE 77 TIMEOUT 600)
   endforeach()
+  # Under the sanitizers the committed baseline's pass covers three kernels (cli_test.py: the whole pass runs
+  # in Release, and there in accuracy_selftest.cpp).
+  set(cli_test_scope "")
+  if(STRAPBENCH_SANITIZE)
+    set(cli_test_scope subset)
+  endif()
   add_test(NAME gates_cli_test COMMAND ${STRAPBENCH_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
-                                       $<TARGET_FILE:strapbench> ${PROJECT_SOURCE_DIR}/ci/baselines/accuracy.json)
-  set_tests_properties(gates_cli_test PROPERTIES LABELS validation TIMEOUT 600)
+                                       $<TARGET_FILE:strapbench> ${PROJECT_SOURCE_DIR}/ci/baselines/accuracy.json
+                                       ${cli_test_scope})
+  set_tests_properties(gates_cli_test PROPERTIES LABELS validation TIMEOUT 600 COST 100)
   if(STRAPBENCH_BUILD_BENCH)
     add_test(NAME gates_speed_smoke_test
              COMMAND ${STRAPBENCH_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/speed_smoke_test.py

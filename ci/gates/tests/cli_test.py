@@ -3,7 +3,11 @@
 error was smaller fails on that row; a kernel that left the catalogue fails, one new since the baseline is
 reported; bad input exits 2 naming what is wrong, with nothing written; --update --kernels merges.
 
-usage: cli_test.py STRAPBENCH COMMITTED_ACCURACY_BASELINE
+usage: cli_test.py STRAPBENCH COMMITTED_ACCURACY_BASELINE [subset]
+
+subset (the sanitizer build): the committed baseline's pass on three kernels instead of all; the whole pass
+runs in the Release build, and under the sanitizers in AccuracyGate.TheUnchangedCataloguePassesEveryRowOfThe-
+Baseline.
 """
 import json
 import os
@@ -12,6 +16,7 @@ import sys
 import tempfile
 
 strapbench, committed = sys.argv[1:3]
+subset = ["seed", "quat4", "dcm4-exact"] if sys.argv[3:] == ["subset"] else None
 
 
 def run(*args):
@@ -34,10 +39,15 @@ with tempfile.TemporaryDirectory() as d:
     out = os.path.join(d, "out.json")
     base = load(committed)
 
-    p = run("accuracy", "--baseline", committed, "--json", out)
+    if subset:
+        p = run("accuracy", "--baseline", committed, "--json", out, "--kernels", ",".join(subset))
+        expected = sum(1 for r in base["rows"] if r["kernel"] in subset)
+    else:
+        p = run("accuracy", "--baseline", committed, "--json", out)
+        expected = len(base["rows"])
     assert p.returncode == 0, p.stdout + p.stderr
     v = load(out)
-    assert v["status"] == "pass" and v["compared"] == len(base["rows"]) and v["moved"] == [], v
+    assert v["status"] == "pass" and v["compared"] == expected and expected > 0 and v["moved"] == [], v
 
     # A baseline 1% below today's seed error on one row: that row, and only it, regresses.
     edited = json.loads(json.dumps(base))
