@@ -21,14 +21,15 @@ if(NOT pybind11_FOUND)
                       "python3-dev)")
 endif()
 
-# The static libraries the module links go into a shared object.
-set_target_properties(strapbench_io strapbench_reference PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The static libraries the module links go into a shared object (the engine's too: runs.cpp takes its
+# VehicleBatch<K> from strapbench::engine, catalogue_batches.hpp, instead of compiling the 34 again).
+set_target_properties(strapbench_io strapbench_reference strapbench_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # NO_EXTRAS: no link-time optimization and no stripping, so that the module is compiled as the CLI is.
 pybind11_add_module(strapbench_python MODULE NO_EXTRAS src/module.cpp src/runs.cpp)
 set_source_files_properties(src/runs.cpp PROPERTIES COMPILE_OPTIONS "${STRAPBENCH_ENGINE_SCHED_FLAGS}")
 set_target_properties(strapbench_python PROPERTIES OUTPUT_NAME strapbench)
-target_link_libraries(strapbench_python PRIVATE strapbench::io strapbench::reference strapbench::kernels
+target_link_libraries(strapbench_python PRIVATE strapbench::io strapbench::reference strapbench::engine
                                                 OpenMP::OpenMP_CXX strapbench_options)
 
 if(STRAPBENCH_BUILD_TESTS)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "strapbench/engine/catalogue_batches.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/record_checks.hpp"
 #include "strapbench/kernels/catalogue.hpp"
