@@ -14,7 +14,7 @@ endif()
 # gates/: the regression gates behind `strapbench gate accuracy|work|speed` (cli/cmd_gate.cpp), and the
 # work gate's probe, which Valgrind runs.
 add_library(strapbench_gates STATIC gates/src/baseline.cpp gates/src/compare.cpp gates/src/accuracy.cpp
-                                    gates/src/work.cpp)
+                                    gates/src/work.cpp gates/src/run.cpp)
 target_include_directories(strapbench_gates PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gates/include)
 target_link_libraries(strapbench_gates PUBLIC strapbench::validate strapbench::io
                                        PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX strapbench_options)

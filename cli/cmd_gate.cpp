@@ -21,6 +21,7 @@
 #include "options.hpp"
 #include "strapbench/gates/accuracy.hpp"
 #include "strapbench/gates/compare.hpp"
+#include "strapbench/gates/run.hpp"
 #include "strapbench/gates/work.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/text_table.hpp"
@@ -107,51 +108,6 @@ std::string made_by(const std::string& gate) {
   return "strapbench gate " + gate + " --update (" STRAPBENCH_BUILD_TYPE ", " + compiler + ")";
 }
 
-/// --update: the rows measured replace the existing file's rows of the kernels in `replaced` (all of them
-/// when empty), except the rows `kept` says this run did not measure (the work gate's instruction rows under
-/// --census-only).
-int update(const std::string& gate, const std::string& path, std::vector<gates::Row> rows,
-           const std::vector<std::string>& replaced,
-           const std::function<bool(const gates::Row&)>& kept = {}) {
-  long diverged = 0;
-  for (const gates::Row& r : rows)
-    diverged += !std::isfinite(r.value);
-  if (diverged > 0)
-    std::fprintf(stderr, "gate %s: %ld rows not finite (kernels that diverge there), kept as null\n",
-                 gate.c_str(), diverged);
-  if ((!replaced.empty() || kept) && fs::exists(path)) {
-    const gates::Baseline old = gates::read_baseline(path, gate);
-    const std::set<std::string> by_name(replaced.begin(), replaced.end());
-    std::vector<gates::Row> merged;
-    for (const gates::Row& r : old.rows)
-      if ((!replaced.empty() && !by_name.count(r.kernel)) || (kept && kept(r)))
-        merged.push_back(r);
-    merged.insert(merged.end(), rows.begin(), rows.end());
-    rows = std::move(merged);
-  }
-  gates::write_baseline(path, {gate, made_by(gate), rows});
-  std::fprintf(stderr, "gate %s: wrote %zu rows to %s\n", gate.c_str(), rows.size(), path.c_str());
-  return 0;
-}
-
-int judge(const std::string& gate, const gates::Baseline& base, const std::vector<gates::Row>& rows,
-          const std::vector<std::string>& ran, const std::vector<std::string>& catalogue, double relative,
-          const std::string& json) {
-  const gates::Outcome o = gates::compare(base, rows, ran, catalogue, relative);
-  gates::print_outcome(stdout, gate, o);
-  if (!json.empty())
-    io::write_file_atomic(json, gates::outcome_json(gate, o));
-  return o.exit_code();
-}
-
-std::vector<std::string> checked_subset(const std::string& list, const std::vector<std::string>& catalogue) {
-  std::vector<std::string> subset = split_list(list);
-  for (const std::string& k : subset)
-    if (std::find(catalogue.begin(), catalogue.end(), k) == catalogue.end())
-      throw io::InputError("--kernels: no kernel named '" + k + "' (strapbench kernels lists them)");
-  return subset;
-}
-
 int gate_accuracy(int argc, char** argv, int first) {
   auto app = make_app(kAccuracyUsage, kAbout);
   GateOptions g;
@@ -166,32 +122,14 @@ int gate_accuracy(int argc, char** argv, int first) {
                          ": give your kernels' own baseline (--baseline FILE; --update writes it)");
   validate::load_plugins(g.plugins.files);
   validate::load_programs(g.plugins.programs, g.plugins.program_timeout, g.plugins.program_samples);
-  const auto& table = validate::kernel_table();
-  std::vector<std::string> catalogue;
-  for (const auto& k : table)
-    catalogue.emplace_back(k.info->name);
-  std::vector<std::string> subset = checked_subset(g.kernels, catalogue);
-  if (subset.empty() && g.plugins.any())  // by default the loaded kernels alone
-    for (const auto& k : table)
-      if (k.kind != validate::KernelKind::catalogue)
-        subset.emplace_back(k.info->name);
-  gates::Baseline base;
-  if (!g.update)
-    base = gates::read_baseline(g.baseline, "accuracy");  // a bad baseline fails before any work
-  std::vector<validate::KernelEntry> chosen;
-  for (const auto& k : table)
-    if (subset.empty() || std::find(subset.begin(), subset.end(), std::string(k.info->name)) != subset.end())
-      chosen.push_back(k);
-  const Stopwatch watch;
-  const std::vector<gates::Row> rows = gates::measure_accuracy(chosen, progress);
-  std::fprintf(stderr, "gate accuracy: %zu kernels, %zu rows in %.1f s\n", chosen.size(), rows.size(),
-               watch.seconds());
-  if (g.update)
-    return update("accuracy", g.baseline, rows, subset);
-  std::vector<std::string> ran;
-  for (const auto& k : chosen)
-    ran.emplace_back(k.info->name);
-  return judge("accuracy", base, rows, ran, catalogue, gates::kAccuracyRelative, g.json);
+  gates::AccuracyJob job;
+  job.baseline = g.baseline;
+  job.update = g.update;
+  job.json = g.json;
+  job.kernels = split_list(g.kernels);
+  job.loaded_only = g.plugins.any();  // by default the loaded kernels alone
+  job.made_by = made_by("accuracy");
+  return gates::run_accuracy_gate(job, progress);
 }
 
 /// strapbench_work_probe beside this executable (installed), or in ../ci/ (a build tree).
@@ -228,7 +166,7 @@ int gate_work(int argc, char** argv, int first) {
   if (!parse(*app, argc, argv, first))
     return print_help(*app);
   const gates::ProbeInfo info = gates::probe_info(opt.probe);
-  opt.kernels = checked_subset(g.kernels, info.kernels);
+  opt.kernels = gates::checked_subset(split_list(g.kernels), info.kernels);
   gates::Baseline base;
   if (!g.update) {
     base = gates::read_baseline(g.baseline, "work");
@@ -249,10 +187,10 @@ int gate_work(int argc, char** argv, int first) {
   std::fprintf(stderr, "gate work: %zu rows in %.1f s\n", rows.size(), watch.seconds());
   if (g.update) {
     if (!opt.census_only)
-      return update("work", g.baseline, rows, opt.kernels);
+      return gates::update_baseline("work", g.baseline, rows, opt.kernels, made_by("work"));
     // The instruction rows were not measured: they stay as they are.
-    return update("work", g.baseline, rows, opt.kernels,
-                  [](const gates::Row& r) { return r.item != "census"; });
+    return gates::update_baseline("work", g.baseline, rows, opt.kernels, made_by("work"),
+                                  [](const gates::Row& r) { return r.item != "census"; });
   }
   std::vector<std::string> ran = opt.kernels.empty() ? info.kernels : opt.kernels;
   if (opt.census_only) {  // the instruction rows were not asked for: compare the census rows alone
@@ -262,7 +200,7 @@ int gate_work(int argc, char** argv, int first) {
         census.push_back(r);
     base.rows = census;
   }
-  return judge("work", base, rows, ran, info.kernels, gates::kWorkRelative, g.json);
+  return gates::judge("work", base, rows, ran, info.kernels, gates::kWorkRelative, g.json);
 }
 
 int gate_speed(int argc, char** argv, int first) {

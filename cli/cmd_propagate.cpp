@@ -14,6 +14,7 @@
 
 #include "agree.hpp"
 #include "commands.hpp"
+#include "loaded_batch.hpp"
 #include "memory.hpp"
 #include "options.hpp"
 #include "pole.hpp"
@@ -27,6 +28,8 @@
 #include "strapbench/io/track_files.hpp"
 #include "strapbench/kernels/catalogue.hpp"
 #include "strapbench/parallel/world.hpp"
+#include "strapbench/validate/kernel_table.hpp"
+#include "strapbench/validate/plugin.hpp"
 
 namespace strapbench::cli {
 
@@ -47,6 +50,10 @@ Under an MPI launcher (`mpirun -np R strapbench propagate ...`, build with STRAP
 the vehicles in whole blocks of --vehicle-block; each rank reads the shared IMU file or its own vehicles'
 --imu-each files and writes its own vehicles' --out files; rank 0 prints the final states and the report.
 The same bytes as one process.
+
+With --plugin FILE.so --kernel NAME, a plugin's kernel: each vehicle through the plugin's own run (its
+scalar driver, as `mechanize --plugin`), the vehicles over the threads; no batch engine, so a lane-generic
+plugin gives the built-in kernel's numbers bit for bit at the scalar path's speed.
 )";
 
 /// propagate's command line.
@@ -67,6 +74,7 @@ struct PropagateOptions {
   std::optional<double> max_memory;
   GpsStartOption gps_start;
   GravityOption gravity;
+  PluginOption plugins;
 
   void add(CLI::App& app);
 };
@@ -85,7 +93,7 @@ void PropagateOptions::add(CLI::App& app) {
       "one IMU file per vehicle: PATTERN with {} replaced by the vehicle index 0..N-1 (the --imu format)")
       ->type_name("PATTERN")
       ->group("IMU input");
-  add_kernel(app, kernel);
+  add_kernel(app, kernel, true);
   add_threads(app, threads, 0, "OpenMP threads; 0: OMP_NUM_THREADS, or every core");
   app.add_option("--order", order,
                  "vehicle: each pack of 8 runs a block of epochs with its state in registers; epoch: every "
@@ -132,6 +140,7 @@ void PropagateOptions::add(CLI::App& app) {
   add_max_memory(app, max_memory, "a run");
   gps_start.add(app);
   gravity.add(app);
+  plugins.add(app, false);
 }
 
 struct Vehicle {
@@ -318,9 +327,8 @@ void print_timing(const PropagateOptions& opts, const PropagateInputs& in, std::
 }
 
 /// Without --out or --out-file: every rank's final states to rank 0, printed there in vehicle order.
-template <class K>
-void print_finals(const PropagateInputs& in, const batch::VehicleBatch<K>& b, std::size_t epochs) {
-  constexpr std::size_t S = K::kSamples;
+template <class B>
+void print_finals(const PropagateInputs& in, const B& b, std::size_t S, std::size_t epochs) {
   constexpr std::size_t kRecord = sizeof(io::NavRecord) / sizeof(double);
   static_assert(sizeof(io::NavRecord) == kRecord * sizeof(double), "a record is its doubles");
   const std::size_t n = in.inits.size();
@@ -377,15 +385,14 @@ std::uint64_t report_nonfinite(const PropagateOptions& opts, const PropagateInpu
   return count;
 }
 
-/// This rank's vehicles, `in.mine` of the run, through kernel K; per-vehicle files written here (or one
+/// This rank's vehicles, `in.mine` of the run, through `b` (batch::VehicleBatch<K> of a catalogue kernel,
+/// or LoadedBatch of a plugin's) of S samples per update; per-vehicle files written here (or one
 /// --out-file, one process), the final states and the non-finite vehicles gathered to rank 0 in vehicle
 /// order. Output is streamed: per output epoch (--out-file) or per buffer (--out). Collective.
-template <class K>
-int propagate(const PropagateOptions& opts, const PropagateInputs& in) {
-  constexpr std::size_t S = K::kSamples;
+template <class B>
+int propagate(B& b, std::size_t S, const PropagateOptions& opts, const PropagateInputs& in) {
   const std::size_t n = in.inits.size();
   const std::size_t epochs = usable_epochs(in, S);
-  batch::VehicleBatch<K> b(initial_states(in), {.threads = opts.threads});
   const bool tracks = opts.out || opts.out_file;
   Outputs outputs(opts, in);
   // Blocks end at every output epoch and hold at most --block epochs: the memory is that of one block.
@@ -428,7 +435,7 @@ int propagate(const PropagateOptions& opts, const PropagateInputs& in) {
   const std::vector<bool> bad_mine = b.nonfinite();
   outputs.finish(bad_mine, first_bad.found);
   if (!tracks)
-    print_finals(in, b, epochs);
+    print_finals(in, b, S, epochs);
   return report_nonfinite(opts, in, bad_mine, first_bad) ? 1 : 0;
 }
 
@@ -458,8 +465,8 @@ void check_run_memory(const PropagateOptions& opts, const PropagateInputs& in, d
   const double buffer = opts.out ? double(io::TrackFiles::kBufferRecords) * (sizeof(io::NavRecord) + 250.0)
                         : opts.out_file ? double(in.mine.size()) * (sizeof(io::NavRecord) + 250.0)
                                         : 0.0;
-  check_memory(in.n_total, in.mine.size(), find_kernel_info(opts.kernel)->samples, block_used, imu_samples,
-               in.shared, buffer, limit);
+  check_memory(in.n_total, in.mine.size(), validate::loaded_kernel(opts.kernel).info->samples, block_used,
+               imu_samples, in.shared, buffer, limit);
 }
 
 /// --init: --n copies of one state, this rank's share of them (the state's time returned); the memory checked
@@ -474,7 +481,7 @@ double init_copies(const PropagateOptions& opts, PropagateInputs& in, const Memo
                    limit);
   const io::NavRecord init = io::parse_nav_record(*opts.init.init, "--init");
   io::check_plausible(init, "--init");
-  check_start_off_pole(init, *find_kernel_info(opts.kernel), "--init");
+  check_start_off_pole(init, *validate::loaded_kernel(opts.kernel).info, "--init");
   in.inits.assign(in.mine.size(), init);
   return init.t;
 }
@@ -490,7 +497,7 @@ double init_file(const PropagateOptions& opts, PropagateInputs& in, const Memory
   for (std::size_t i = 0; i < all.size(); ++i) {
     const std::string where = io::where(path, 0, "vehicle " + std::to_string(i));
     io::check_plausible(all[i], where);
-    check_start_off_pole(all[i], *find_kernel_info(opts.kernel), where);
+    check_start_off_pole(all[i], *validate::loaded_kernel(opts.kernel).info, where);
   }
   in.n_total = all.size();
   in.mine = parallel::owned(in.n_total, opts.vehicle_block, parallel::rank(), parallel::size());
@@ -537,6 +544,8 @@ PropagateInputs read_inputs(PropagateOptions& opts, const CLI::App& app) {
   in.format = opts.format.resolve(std::nullopt, "propagate's output", false);
   in.clock = opts.gps_start.clock();
   opts.gravity.apply();
+  validate::load_plugins(opts.plugins.files);
+  validate::loaded_kernel(opts.kernel);  // a name the catalogue or a plugin has
   const MemoryLimit limit = MemoryLimit::from(opts.max_memory);
   check_options(opts, app, in.format);
   in.shared = opts.imu.imu.has_value();
@@ -566,8 +575,16 @@ int cmd_propagate(int argc, char** argv, int first) {
   // Every input on every rank before any work; then the ranks agree.
   PropagateInputs in;
   agree([&] { in = read_inputs(opts, *app); });
+  const validate::KernelEntry& entry = validate::loaded_kernel(opts.kernel);
+  if (entry.kind != validate::KernelKind::catalogue) {  // a plugin's: each vehicle through its run
+    LoadedBatch b(entry, initial_states(in), opts.threads);
+    return propagate(b, std::size_t(entry.info->samples), opts, in);
+  }
   int rc = 0;
-  with_kernel(opts.kernel, [&]<class K>() { rc = propagate<K>(opts, in); });
+  with_kernel(opts.kernel, [&]<class K>() {
+    batch::VehicleBatch<K> b(initial_states(in), {.threads = opts.threads});
+    rc = propagate(b, K::kSamples, opts, in);
+  });
   return rc;
 }
 

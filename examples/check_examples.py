@@ -180,6 +180,24 @@ def main():
     print(f"mechanize --plugin: lane-seed's {len(tracks['seed'])} epochs the seed's exactly, eigen-seed's "
           f"time and position within {gap:.2g}")
 
+    # propagate --plugin: 64 vehicles, one shared stream, 2 threads; the seed on the batch engine, the
+    # plugins each vehicle through their run.
+    with open(os.path.join(ref, "truth.txt")) as f:
+        init = ",".join(next(l for l in f if not l.startswith("#")).split())
+    finals = {}
+    for name, plugin in (("seed", None), ("lane-seed", lane), ("eigen-seed", eigen)):
+        cmd = [cli, "propagate", "--imu", os.path.join(ref, "imu.txt"), "--init", init, "--n", "64",
+               "--threads", "2", "--kernel", name]
+        p = run(cmd + (["--plugin", plugin] if plugin else []), 0, "propagate --kernel " + name)
+        finals[name] = [[float(x) for x in l.split()] for l in p.stdout.splitlines() if not l.startswith("#")]
+    if len(finals["seed"]) != 64 or finals["lane-seed"] != finals["seed"]:
+        sys.exit("propagate: lane-seed's 64 final states are not the seed's")
+    gap = max(abs(a - b) for r, q in zip(finals["seed"], finals["eigen-seed"]) for a, b in zip(r[:4], q[:4]))
+    if len(finals["eigen-seed"]) != 64 or gap > 1e-9:
+        sys.exit(f"propagate: eigen-seed's final positions {gap:.3g} from the seed's")
+    print(f"propagate --plugin: lane-seed's 64 final states the seed's (batch engine) exactly, eigen-seed's "
+          f"time and position within {gap:.2g}")
+
     program_base = os.path.join(w, "eigen-program-baseline.json")
     run([cli, "gate", "accuracy", "--program", program, "--baseline", program_base, "--update"], 0,
         "gate --program --update")

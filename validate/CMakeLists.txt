@@ -6,7 +6,8 @@ add_library(strapbench_validate STATIC
   src/kernel_table.cpp src/kernel_table_nav.cpp src/kernel_table_lanes.cpp src/kernel_table_algorithm.cpp
   src/kernel_table_cost.cpp
   src/matrix.cpp src/analysis.cpp src/results_json.cpp src/report_markdown.cpp src/bench_json.cpp
-  src/grade_tables.cpp src/polar_table.cpp src/compare.cpp src/plugin.cpp src/program_kernel.cpp)
+  src/grade_tables.cpp src/polar_table.cpp src/compare.cpp src/plugin.cpp src/program_kernel.cpp src/record_score.cpp
+  src/callable_kernel.cpp src/report_job.cpp)
 add_library(strapbench::validate ALIAS strapbench_validate)
 target_include_directories(strapbench_validate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(strapbench_validate PUBLIC strapbench::io strapbench::kernels strapbench::reference

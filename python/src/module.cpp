@@ -1,5 +1,6 @@
 // The `strapbench` Python module: kernels(), motions(), reference(), mechanize(), propagate() on numpy
-// arrays in the CLI's file layouts, with the CLI's checks and messages (strapbench.InputError, a
+// arrays in the CLI's file layouts, and report() and gate_accuracy() with Python functions beside the
+// catalogue (external.hpp), with the CLI's checks and messages (strapbench.InputError, a
 // ValueError; strapbench.NonFiniteError, an ArithmeticError). The GIL is released while a run computes.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "arrays.hpp"
+#include "external.hpp"
 #include "runs.hpp"
 #include "strapbench/io/error.hpp"
 #include "strapbench/io/record_checks.hpp"
@@ -229,4 +231,20 @@ PYBIND11_MODULE(strapbench, m) {
         "4 MiB of increments). Returns the final states (V, 10); with timing=True "
         "also {engine_s, total_s, epochs, vehicles}. A vehicle that went non-finite raises NonFiniteError "
         "unless allow_nonfinite.");
+  m.def("report", &python::report, py::arg("out"), py::kw_only(), py::arg("preset") = "default",
+        py::arg("kernels") = std::vector<std::string>{}, py::arg("external") = py::none(),
+        py::arg("samples") = py::none(), py::arg("plots") = true, py::arg("bench_json") = "",
+        "The accuracy study into the directory `out`, as `strapbench report` writes it (report.md, "
+        "results.json, ...): preset 'quick', 'default' or 'full'; kernels: only these (and the seed); "
+        "external: {name: fn}, each fn(imu (S, 7), init (10,)) -> (M, 10) navigation records (one per "
+        "update of samples[name] IMU samples, default 1; a first row at the initial epoch is allowed), "
+        "called once per reference and scored beside the catalogue. A function that raises or returns "
+        "something else is a finding of that run (report.md says why), not an error. Returns the summary "
+        "line.");
+  m.def("gate_accuracy", &python::gate_accuracy, py::kw_only(), py::arg("baseline") = py::none(),
+        py::arg("kernels") = std::vector<std::string>{}, py::arg("external") = py::none(),
+        py::arg("samples") = py::none(), py::arg("update") = false, py::arg("json") = "",
+        "The accuracy gate, as `strapbench gate accuracy`: 0 pass, 1 regression (the verdict printed; "
+        "json: also as a file); InputError where the CLI exits 2. With external (as report's), those "
+        "functions alone against baseline, their own (update=True writes it).");
 }

@@ -43,6 +43,8 @@ std::vector<KernelEntry>& table() {
 std::string source_of(const KernelEntry& e) {
   if (e.kind == KernelKind::catalogue)
     return "the catalogue";
+  if (e.kind == KernelKind::python)
+    return "Python function " + e.origin;
   return (e.kind == KernelKind::program ? "--program " : "plugin ") + e.origin;
 }
 
@@ -58,6 +60,8 @@ const char* kind_name(KernelKind k) {
       return "plugin-scalar";
     case KernelKind::program:
       return "program";
+    case KernelKind::python:
+      return "python";
   }
   return "?";
 }
@@ -85,6 +89,15 @@ void add_kernel(KernelEntry e) {
     throw io::InputError("kernel '" + std::string(e.info->name) + "' of " + source_of(e) +
                          ": the name is taken by '" + std::string(k->info->name) + "' of " + source_of(*k));
   table().push_back(std::move(e));
+}
+
+void remove_kernel(std::string_view name) {
+  std::vector<KernelEntry>& t = table();
+  for (auto it = t.begin(); it != t.end(); ++it)
+    if (it->kind != KernelKind::catalogue && it->info->name == name) {
+      t.erase(it);
+      return;
+    }
 }
 
 }  // namespace strapbench::validate

@@ -91,8 +91,9 @@ io::Json kernel_json(int index) {
     for (const char* key : {"flops_per_update", "transcendentals_per_update"}) {
       j[key] = nullptr;
       j[std::string(key) + "_null_reason"] =
-          e.kind == KernelKind::program ? "not counted: an external program"
-                                        : "not counted: a scalar-only kernel has no lane-generic step";
+          e.kind == KernelKind::program  ? "not counted: an external program"
+          : e.kind == KernelKind::python ? "not counted: a Python function"
+                                         : "not counted: a scalar-only kernel has no lane-generic step";
     }
   }
   return j;
@@ -305,22 +306,29 @@ std::string cost_json(const MatrixResults& m, const Timing& t) {
               {"scalar_ns_per_sample", ns / table[k].info->samples},
               {"batch_ns_per_update", nb},
               {"flops_per_update", table[k].census.flops}};
-    const bool program = table[k].kind == KernelKind::program;
+    const bool program = table[k].kind == KernelKind::program, python = table[k].kind == KernelKind::python;
+    const char* what = program  ? "an external program"
+                       : python ? "a Python function"
+                                : "a scalar-only kernel";
     if (!table[k].has_census) {
       e["flops_per_update"] = nullptr;
-      e["flops_per_update_null_reason"] = program
-                                              ? "not counted: an external program"
+      e["flops_per_update_null_reason"] = program || python
+                                              ? std::string("not counted: ") + what
                                               : "not counted: a scalar-only kernel has no lane-generic step";
     }
     if (!table[k].time_batch_ns) {
       e["batch_ns_per_update"] = nullptr;
-      e["batch_ns_per_update_null_reason"] =
-          program ? "no batch engine: an external program" : "no batch engine: a scalar-only kernel";
+      e["batch_ns_per_update_null_reason"] = std::string("no batch engine: ") + what;
     }
     if (program)
       e["scalar_time"] =
           "process CPU time of the program (user + system, wait4), its startup and file reading and writing "
           "included, per navigation update; best of the runs; not comparable with in-process timings";
+    if (python)
+      e["scalar_time"] =
+          "wall time of the Python call (the arrays handed in and read back included), per navigation "
+          "update; "
+          "best of the runs; not comparable with compiled timings";
     if (t.have_bench_json) {
       const BenchTime& s = t.bench.scalar[k];
       const BenchTime& b = t.bench.batch[k];

@@ -30,8 +30,9 @@ enum class KernelKind {
   plugin,     ///< a lane-generic kernel of a shared library (--plugin): batch engine and census as built in
   plugin_scalar,  ///< a scalar-only kernel of a shared library: no batch engine, no census
   program,        ///< an external program (--program): run once per reference, timed by its CPU time
+  python,         ///< a Python function of the module's report and gate_accuracy: once per reference
 };
-/// "catalogue", "plugin", "plugin-scalar", "program": in listings, report.md and results.json.
+/// "catalogue", "plugin", "plugin-scalar", "program", "python": in listings, report.md and results.json.
 const char* kind_name(KernelKind k);
 
 /// Called after each navigation update with the index of its last sample and the state after it.
@@ -78,6 +79,10 @@ const KernelEntry& loaded_kernel(std::string_view name);
 /// Adds a loaded kernel; throws io::InputError when its name is taken, naming both sources. Not while a
 /// run reads the table (the CLI adds before it starts).
 void add_kernel(KernelEntry e);
+
+/// Removes the loaded kernel named `name` (nothing for a catalogue name or an unknown one): the Python
+/// module's functions, whose kernels live for one call. Not while a run reads the table.
+void remove_kernel(std::string_view name);
 
 namespace detail {
 using NavFn = NavMetrics (*)(const Reference&, int);
