@@ -34,15 +34,21 @@ if(STRAPBENCH_SANITIZE)
   target_link_options(strapbench_options INTERFACE -fsanitize=${STRAPBENCH_SANITIZE})
 endif()
 
-# strapbench_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit|validation [lanes] [SLOW] [COST c])
+# strapbench_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit|validation [lanes] [SLOW] [OPTIMIZED]
+#                     [COST c])
 # Labels (ctest -L, ci/README.md "The test suite"): unit or validation; `lanes` where the outcome depends on
 # the lane width or instruction set (the x86-64-v3 stage runs these); `fast` on every executable not marked
 # SLOW (a test of its takes more than a few seconds in Release), which `scripts/test.sh --quick` runs.
 # The target strapbench_lanes_checks builds what the x86-64-v3 stage runs: every `lanes` test, and (ci/) the
 # golden hashes and the work gate's probes.
 add_custom_target(strapbench_lanes_checks)
+# STRAPBENCH_TEST_COMPILE_OPTIONS: options of the test executables' own units (the sanitize preset's -O0:
+# the code under test, the libraries, keeps the build's -O1, and instrumenting the tests' own inlined
+# instantiations at -O1 was most of that build's time); a test marked OPTIMIZED keeps the build's options
+# (its own units do most of its run, which at -O0 took longer than their compile saved: ci/README.md).
+set(STRAPBENCH_TEST_COMPILE_OPTIONS "" CACHE STRING "Compile options of the test executables' own units")
 function(strapbench_add_test)
-  cmake_parse_arguments(T "SLOW" "NAME;COST" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "SLOW;OPTIMIZED" "NAME;COST" "SOURCES;LIBS;LABELS" ${ARGN})
   # COST orders ctest -j: the costliest start first, so that no long test is left alone at the end of a run
   # (ctest has no timings of its own on a fresh build).
   if(T_SLOW AND NOT T_COST)
@@ -54,6 +60,10 @@ function(strapbench_add_test)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} strapbench_options GTest::gtest_main)
+  if(STRAPBENCH_TEST_COMPILE_OPTIONS AND NOT T_OPTIMIZED)
+    target_compile_options(${T_NAME} PRIVATE ${STRAPBENCH_TEST_COMPILE_OPTIONS})
+    set_property(TARGET ${T_NAME} PROPERTY STRAPBENCH_TEST_OPTIONS ON)
+  endif()
   if(NOT T_SLOW)
     list(APPEND T_LABELS fast)
   endif()
@@ -119,10 +129,12 @@ function(strapbench_apply_test_pch)
   add_library(strapbench_test_pch STATIC ${PROJECT_SOURCE_DIR}/cmake/test_pch.cpp)
   target_link_libraries(strapbench_test_pch PRIVATE strapbench_options GTest::gtest)
   target_precompile_headers(strapbench_test_pch PRIVATE <gtest/gtest.h>)
+  target_compile_options(strapbench_test_pch PRIVATE ${STRAPBENCH_TEST_COMPILE_OPTIONS})
   set(reused 0)
   foreach(t IN LISTS tests)
     _strapbench_reaches_openmp(${t} openmp)
-    if(NOT openmp)
+    get_property(own_options TARGET ${t} PROPERTY STRAPBENCH_TEST_OPTIONS)
+    if(NOT openmp AND (own_options OR NOT STRAPBENCH_TEST_COMPILE_OPTIONS))
       target_precompile_headers(${t} REUSE_FROM strapbench_test_pch)
       math(EXPR reused "${reused} + 1")
     endif()

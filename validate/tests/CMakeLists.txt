@@ -5,7 +5,7 @@ strapbench_add_test(NAME validate_accuracy_test SOURCES accuracy_test.cpp
 strapbench_add_test(NAME validate_one_step_test SOURCES one_step_test.cpp
                     LIBS strapbench::validate strapbench::reference LABELS validation)
 strapbench_add_test(NAME validate_invariants_test SOURCES invariants_test.cpp
-                    LIBS strapbench::validate strapbench::reference LABELS validation SLOW)
+                    LIBS strapbench::validate strapbench::reference LABELS validation SLOW OPTIMIZED)
 strapbench_add_test(NAME validate_order_fit_test SOURCES order_fit_test.cpp LIBS strapbench::validate LABELS unit)
 strapbench_add_test(NAME validate_matrix_test SOURCES matrix_test.cpp LIBS strapbench::validate LABELS validation)
 strapbench_add_test(NAME validate_bench_json_test SOURCES bench_json_test.cpp LIBS strapbench::validate LABELS unit)

@@ -1,7 +1,7 @@
 strapbench_add_test(NAME gates_compare_test SOURCES compare_test.cpp LIBS strapbench_gates LABELS unit)
 target_compile_definitions(gates_compare_test PRIVATE STRAPBENCH_BASELINES_DIR="${PROJECT_SOURCE_DIR}/ci/baselines")
 strapbench_add_test(NAME gates_accuracy_selftest SOURCES accuracy_selftest.cpp LIBS strapbench_gates
-                    LABELS validation SLOW)
+                    LABELS validation SLOW OPTIMIZED)
 target_compile_definitions(gates_accuracy_selftest PRIVATE
                            STRAPBENCH_ACCURACY_BASELINE="${PROJECT_SOURCE_DIR}/ci/baselines/accuracy.json")
 
