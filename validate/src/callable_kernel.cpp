@@ -84,16 +84,10 @@ void add_callable_kernel(CallableSpec spec) {
       .has_census = false,
       .time_scalar_ns =
           [&s](const Reference& ref, int repeats) {
-            double best = std::numeric_limits<double>::quiet_NaN();
-            const double updates = double(ref.samples.size() / std::size_t(s.samples));
-            for (int i = 0; i < repeats; ++i) {
+            return best_ns_per_update(ref, std::size_t(s.samples), repeats, [&] {
               const TimedRun r = run_once(s, ref, 0);
-              if (!r.completed)
-                return std::numeric_limits<double>::quiet_NaN();
-              const double ns = r.seconds * 1e9 / std::max(1.0, updates);
-              best = std::isnan(best) ? ns : std::min(best, ns);
-            }
-            return best;
+              return r.completed ? r.seconds : std::numeric_limits<double>::quiet_NaN();
+            });
           },
       .time_batch_ns = {},
       .run = {}};

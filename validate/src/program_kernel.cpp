@@ -369,16 +369,10 @@ void load_program(const ProgramSpec& p) {
                 .has_census = false,
                 .time_scalar_ns =
                     [&spec](const Reference& ref, int repeats) {
-                      double best = std::numeric_limits<double>::quiet_NaN();
-                      const double updates = double(ref.samples.size() / std::size_t(spec.samples));
-                      for (int i = 0; i < repeats; ++i) {
+                      return best_ns_per_update(ref, std::size_t(spec.samples), repeats, [&] {
                         const ProgramRun r = run_program(spec, ref, 0);
-                        if (!r.completed)
-                          return std::numeric_limits<double>::quiet_NaN();
-                        const double ns = r.cpu_seconds * 1e9 / std::max(1.0, updates);
-                        best = std::isnan(best) ? ns : std::min(best, ns);
-                      }
-                      return best;
+                        return r.completed ? r.cpu_seconds : std::numeric_limits<double>::quiet_NaN();
+                      });
                     },
                 .time_batch_ns = {},
                 .run = {}};  // not for mechanize: a program reads whole files

@@ -1,6 +1,7 @@
 // Scoring of an outside mechanization's records (record_score.hpp).
 #include "strapbench/validate/record_score.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -82,6 +83,20 @@ NavMetrics score_records(const std::vector<io::NavRecord>& recs, const Reference
                        : "wrote more epochs than its " + std::to_string(updates) + " updates: its record " +
                              std::to_string(i + 1) + " (t = " + shortest(recs[i].t) + " s) is past the last");
   return acc.finish(end - ref.t[0]);
+}
+
+double best_ns_per_update(const Reference& ref, std::size_t N, int repeats,
+                          const std::function<double()>& run_seconds) {
+  double best = std::numeric_limits<double>::quiet_NaN();
+  const double updates = double(ref.samples.size() / N);
+  for (int i = 0; i < repeats; ++i) {
+    const double seconds = run_seconds();
+    if (std::isnan(seconds))
+      return std::numeric_limits<double>::quiet_NaN();
+    const double ns = seconds * 1e9 / std::max(1.0, updates);
+    best = std::isnan(best) ? ns : std::min(best, ns);
+  }
+  return best;
 }
 
 }  // namespace strapbench::validate

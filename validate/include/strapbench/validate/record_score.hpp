@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,10 @@ NavMetrics failed_run(double t, const std::string& problem);
 /// problem at the first epoch they do not reach.
 NavMetrics score_records(const std::vector<io::NavRecord>& recs, const Reference& ref, std::size_t N,
                          int series_points, const std::string& unread);
+
+/// The cost of such a route: the best of `repeats` runs over `ref` in ns per update of N samples.
+/// `run_seconds` runs once and returns its time, or NaN when the run failed (the result is then NaN).
+double best_ns_per_update(const Reference& ref, std::size_t N, int repeats,
+                          const std::function<double()>& run_seconds);
 
 }  // namespace strapbench::validate
